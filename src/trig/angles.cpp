@@ -115,8 +115,9 @@ LinearAngle linear_angle(const ex& argument) {
 void AngleBasis::note_angle(const LinearAngle& angle) {
   for (const auto& [symbol, coefficient] : angle.terms) {
     const cln::cl_I den = cln::denominator(coefficient);
-    auto it = std::find_if(angles_.begin(), angles_.end(), [&](const Angle& a) {
-      return a.symbol.get_name() == symbol.get_name();
+    // clang 14 cannot capture a structured binding; an init-capture can.
+    auto it = std::find_if(angles_.begin(), angles_.end(), [&s = symbol](const Angle& a) {
+      return a.symbol.get_name() == s.get_name();
     });
     if (it == angles_.end()) {
       Angle a{symbol, den};

@@ -1,6 +1,7 @@
 #include "trig/normal_form.hpp"
 
 #include <sstream>
+#include <string>
 
 #include <cln/rational_io.h>
 
@@ -20,6 +21,20 @@ using GiNaC::is_a;
 std::string show(const ex& e) { return expr::describe(e); }
 
 cln::cl_RA rational_of(const GiNaC::numeric& n) { return cln::the<cln::cl_RA>(n.to_cl_N()); }
+
+// Appends q as CLN prints it ("-3", "1/2"), small integers without a stream.
+void append_rational(std::string& key, const cln::cl_RA& q) {
+  if (cln::denominator(q) == 1) {
+    const cln::cl_I n = cln::numerator(q);
+    if (cln::integer_length(n) < 63) {
+      key += std::to_string(cln::cl_I_to_long(n));
+      return;
+    }
+  }
+  std::ostringstream s;
+  s << q;
+  key += s.str();
+}
 
 }  // namespace
 
@@ -55,8 +70,15 @@ Fraction Converter::add(const Fraction& a, const Fraction& b) {
 }
 
 Fraction Converter::multiply(const Fraction& a, const Fraction& b) {
-  return normalize({trig::multiply(a.numerator, b.numerator, budget_),
-                    trig::multiply(a.denominator, b.denominator, budget_)});
+  TrigPoly numerator = trig::multiply(a.numerator, b.numerator, budget_);
+  if (a.denominator.is_one() && b.denominator.is_one()) {
+    // Polynomials (nearly every product): the denominator stays 1, and the
+    // budget is charged as for the product 1 * 1.
+    budget_.charge(product_cost(a.denominator, b.denominator), "a polynomial product");
+    return {std::move(numerator), a.denominator};
+  }
+  return normalize(
+      {std::move(numerator), trig::multiply(a.denominator, b.denominator, budget_)});
 }
 
 void Converter::note_divisor(const ex& divisor) {
@@ -142,11 +164,15 @@ Fraction Converter::convert_power(const ex& base, const ex& exponent) {
 }
 
 ComplexTrigPoly Converter::exp_i(const LinearAngle& angle, const ex& shown) {
-  std::ostringstream key;
-  key << angle.pi_multiple;
-  for (const auto& [symbol, coefficient] : angle.terms)
-    key << ' ' << symbol.get_name() << ' ' << coefficient;
-  if (auto it = exp_i_memo_.find(key.str()); it != exp_i_memo_.end()) return it->second;
+  std::string key;
+  append_rational(key, angle.pi_multiple);
+  for (const auto& [symbol, coefficient] : angle.terms) {
+    key += ' ';
+    key += symbol.get_name();
+    key += ' ';
+    append_rational(key, coefficient);
+  }
+  if (auto it = exp_i_memo_.find(key); it != exp_i_memo_.end()) return it->second;
   const PolyRing ring = basis_.ring();
   const cln::cl_RA twelfths = angle.pi_multiple * 12;
   if (cln::denominator(twelfths) != 1) {
@@ -175,7 +201,7 @@ ComplexTrigPoly Converter::exp_i(const LinearAngle& angle, const ex& shown) {
     const ComplexTrigPoly unit{TrigPoly::cos_of(ring, slot), std::move(sin_part)};
     result = trig::multiply(result, power(unit, cln::abs(k), budget_), budget_);
   }
-  exp_i_memo_.emplace(key.str(), result);
+  exp_i_memo_.emplace(std::move(key), result);
   return result;
 }
 
@@ -184,7 +210,13 @@ Fraction Converter::convert_trig(const ex& e) {
   if (name != "sin" && name != "cos" && name != "tan") {
     throw OutsideFragment("the function " + name + " is outside the fragment (sin, cos, tan)");
   }
-  ComplexTrigPoly value = exp_i(linear_angle(e.op(0)), e.op(0));
+  const ex& argument = e.op(0);
+  // A bare symbol (cos(x), nearly every factor of a converted matrix entry)
+  // is the angle 1*x; reading it as a linear form would give the same.
+  ComplexTrigPoly value =
+      is_a<GiNaC::symbol>(argument)
+          ? exp_i(LinearAngle{{{ex_to<GiNaC::symbol>(argument), cln::cl_RA(1)}}, 0}, argument)
+          : exp_i(linear_angle(argument), argument);
   const TrigPoly one = TrigPoly::constant(basis_.ring(), Surd(1));
   if (name == "cos") return {std::move(value.re), one};
   if (name == "sin") return {std::move(value.im), one};
