@@ -1,5 +1,7 @@
 // Tests of `derivcheck matrix`, run as a process: output formats, the JSON
-// contract, --prove orthogonal with both methods, usage errors, determinism.
+// contract, --prove orthogonal with both methods, usage errors, determinism;
+// --derivative, --small-angle and --inverse; generated C and Python against
+// the symbolic matrix at random points.
 
 #include <algorithm>
 #include <array>
@@ -8,6 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,27 +22,17 @@
 
 #include "expr/parser.hpp"
 #include "expr/symbol_table.hpp"
+#include "support/paper_formulas.hpp"
 #include "support/test_support.hpp"
 #include "trig/decide.hpp"
 
 namespace dc::cli {
 namespace {
 
+using dc::test::paper_formulas;
 using dc::test::run_derivcheck;
 using testing::HasSubstr;
 using testing::Not;
-
-// The paper's eqs. (3)-(11), row by row.
-const std::array<const char*, 9> paper_formulas{
-    "cos(phi)*cos(kappa)",
-    "cos(omega)*sin(kappa) + sin(omega)*sin(phi)*cos(kappa)",
-    "sin(omega)*sin(kappa) - cos(omega)*sin(phi)*cos(kappa)",
-    "-cos(phi)*sin(kappa)",
-    "cos(omega)*cos(kappa) - sin(omega)*sin(phi)*sin(kappa)",
-    "sin(omega)*cos(kappa) + cos(omega)*sin(phi)*sin(kappa)",
-    "sin(phi)",
-    "-sin(omega)*cos(phi)",
-    "cos(omega)*cos(phi)"};
 
 // Numeric values of the paper's formulas, for generated code.
 std::array<double, 9> paper_values(double omega, double phi, double kappa) {
@@ -398,6 +392,284 @@ TEST(MatrixCommand, PythonFunctionComputesThePaperMatrix) {
   ASSERT_EQ(values.size(), 9u);
   const auto expected = paper_values(0.3, -0.7, 1.1);
   for (std::size_t k = 0; k < 9; ++k) EXPECT_NEAR(std::stod(values[k]), expected[k], 1e-14) << k;
+}
+
+// ----------------------------------------------------------------------------
+// --derivative, --small-angle, --inverse
+
+// d/domega of eqs. (3)-(11), derived by hand.
+const std::array<const char*, 9> d_omega_formulas{
+    "0",
+    "-sin(omega)*sin(kappa) + cos(omega)*sin(phi)*cos(kappa)",
+    "cos(omega)*sin(kappa) + sin(omega)*sin(phi)*cos(kappa)",
+    "0",
+    "-sin(omega)*cos(kappa) - cos(omega)*sin(phi)*sin(kappa)",
+    "cos(omega)*cos(kappa) - sin(omega)*sin(phi)*sin(kappa)",
+    "0",
+    "-cos(omega)*cos(phi)",
+    "-sin(omega)*cos(phi)"};
+
+TEST(MatrixCommand, DerivativeByOmegaIsTheHandDerivationAndPassesItsCheck) {
+  const auto r = run_derivcheck({"matrix", "xyz", "--derivative", "omega"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("\nderivative with respect to omega (each entry differentiated, "
+                               "then simplified by the trig normal form):\nda11/domega = 0\n"));
+  EXPECT_THAT(r.out, HasSubstr("\nda32/domega = -cos(omega)*cos(phi)\n"));
+  for (std::size_t k = 0; k < 9; ++k) {
+    const std::string label =
+        "da" + std::to_string(k / 3 + 1) + std::to_string(k % 3 + 1) + "/domega = ";
+    std::string value;
+    for (const auto& line : lines_of(r.out))
+      if (line.rfind(label, 0) == 0) value = line.substr(label.size());
+    EXPECT_TRUE(proved_equal(value, d_omega_formulas[k])) << label << value;
+  }
+  EXPECT_THAT(r.out, HasSubstr("\ncheck: d(R*R^T)/domega = dR*R^T + R*dR^T = 0, since R*R^T = I "
+                               "for every omega; decided exactly by the trig normal form:\n"
+                               "(dR*R^T + R*dR^T)_11 = 0: PROVED\n"));
+  EXPECT_THAT(r.out, HasSubstr("\nsummary: dR*R^T + R*dR^T = 0: PROVED (9 of 9 claims proved)\n"));
+}
+
+TEST(MatrixCommand, DerivativeJsonCarriesTheMatrixAndTheCheck) {
+  const auto r = run_derivcheck({"matrix", "xyz", "--derivative", "κ", "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::ordered_json::parse(r.out);
+  EXPECT_FALSE(j.contains("matrix"));
+  EXPECT_EQ(j["derivative"]["angle"], "kappa");
+  EXPECT_EQ(j["derivative"]["matrix"][0][0], "-cos(phi)*sin(kappa)");
+  EXPECT_EQ(j["derivative"]["check"]["claim"], "dR*R^T + R*dR^T = 0");
+  EXPECT_EQ(j["derivative"]["check"]["verdict"], "PROVED");
+  EXPECT_EQ(j["derivative"]["check"]["claims"].size(), 9u);
+  EXPECT_EQ(j["derivative"]["matrix"][2][2], "0");
+}
+
+TEST(MatrixCommand, DerivedOutputsRefuseWhatTheyCannotDo) {
+  const auto unknown = run_derivcheck({"matrix", "xyz", "--derivative", "theta"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err,
+            "derivcheck matrix: error: --derivative theta: not an angle of 'xyz' (its angles: "
+            "omega, phi, kappa)\n");
+  EXPECT_EQ(run_derivcheck({"matrix", "xyz", "--derivative", "omega", "--small-angle"}).exit_code,
+            2);
+  EXPECT_EQ(run_derivcheck({"matrix", "xyz", "--inverse", "--small-angle"}).exit_code, 2);
+  const auto prove =
+      run_derivcheck({"matrix", "xyz", "--derivative", "omega", "--prove", "orthogonal"});
+  EXPECT_EQ(prove.exit_code, 2);
+  EXPECT_THAT(prove.err, HasSubstr("--prove orthogonal is about R itself"));
+  const auto chain = run_derivcheck({"matrix", "xyzx", "--inverse"});
+  EXPECT_EQ(chain.exit_code, 2);
+  EXPECT_THAT(chain.err, HasSubstr("--inverse needs three rotations with consecutive axes "
+                                   "distinct"));
+  EXPECT_EQ(run_derivcheck({"matrix", "xxy", "--inverse"}).exit_code, 2);
+  EXPECT_EQ(run_derivcheck({"matrix", "xyz", "--inverse", "--angles", "a,a,b"}).exit_code, 2);
+  EXPECT_EQ(run_derivcheck({"matrix", "xyz", "--inverse", "--format", "c"}).exit_code, 2);
+  EXPECT_EQ(run_derivcheck({"matrix", "xyz", "--derivative", "omega", "--format", "c", "--angles",
+                            "omega,rotation_matrix_d_omega,kappa"})
+                .exit_code,
+            2);
+}
+
+TEST(MatrixCommand, SmallAnglePrintsTheFirstOrderMatrixWithItsOrder) {
+  const auto r = run_derivcheck({"matrix", "xyz", "--small-angle"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("\nfirst-order matrix R1 for small angles (sin a -> a, cos a -> 1, "
+                               "products of two or more angles dropped): exact to first order; "
+                               "the neglected terms are of second order in the angles\n"
+                               "a11 = 1\na12 = kappa\na13 = -phi\na21 = -kappa\na22 = 1\n"
+                               "a23 = omega\na31 = phi\na32 = -omega\na33 = 1\n"));
+  EXPECT_THAT(r.out, HasSubstr("\nR1 = R at zero angles: PROVED (9 entries)\n"
+                               "dR1/domega = dR/domega at zero angles: PROVED (9 entries)\n"
+                               "dR1/dphi = dR/dphi at zero angles: PROVED (9 entries)\n"
+                               "dR1/dkappa = dR/dkappa at zero angles: PROVED (9 entries)\n"
+                               "summary: R1 - R vanishes to first order at zero angles: PROVED "
+                               "(36 of 36 claims proved)\n"));
+  EXPECT_THAT(r.out, HasSubstr("by Taylor's theorem (not a claim the kernel decides)"));
+  const auto j = nlohmann::json::parse(
+      run_derivcheck({"matrix", "zxz", "--small-angle", "--format", "json"}).out);
+  EXPECT_EQ(j["small_angle"]["matrix"][0][1], "omega + kappa");
+  EXPECT_EQ(j["small_angle"]["order"],
+            "exact to first order; the neglected terms are of second order in the angles");
+  EXPECT_EQ(j["small_angle"]["check"]["verdict"], "PROVED");
+}
+
+TEST(MatrixCommand, InverseOfThePapersMatrix) {
+  const auto r = run_derivcheck({"matrix", "xyz", "--inverse"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out,
+            "rotation xyz, intrinsic (about the moving axes), passive (row i = new axis i in old "
+            "coordinates: x = R x*)\n"
+            "angles: omega, phi, kappa\n"
+            "inverse: the angles from the entries a_ij of R (asin, acos and atan2 are outside the "
+            "kernel's expression syntax: these formulas are text, not checked expressions)\n"
+            "  phi = asin(a31)\n"
+            "  omega = atan2(-a32, a33)\n"
+            "  kappa = atan2(-a21, a11)\n"
+            "domain: -90deg < phi < 90deg (where cos(phi) > 0); omega and kappa come out in "
+            "(-180deg, 180deg]\n"
+            "gimbal lock: where cos(phi) = 0 only a combination of omega and kappa is determined "
+            "(choose kappa = 0, say):\n"
+            "  phi = 90deg: omega + kappa = atan2(a12, -a13)\n"
+            "  phi = -90deg: omega - kappa = atan2(-a12, a13)\n"
+            "\n"
+            "structure the formulas read, decided exactly by the trig normal form:\n"
+            "  a31 = sin(phi): PROVED\n"
+            "  a32 = -sin(omega)*cos(phi): PROVED\n"
+            "  a33 = cos(omega)*cos(phi): PROVED\n"
+            "  a21 = -cos(phi)*sin(kappa): PROVED\n"
+            "  a11 = cos(phi)*cos(kappa): PROVED\n"
+            "  phi = 90deg: a12 = sin(omega + kappa): PROVED\n"
+            "  phi = 90deg: a13 = -cos(omega + kappa): PROVED\n"
+            "  phi = 90deg: R unchanged by omega -> omega + t, kappa -> kappa - t: PROVED (9 "
+            "entries)\n"
+            "  phi = -90deg: a12 = -sin(omega - kappa): PROVED\n"
+            "  phi = -90deg: a13 = cos(omega - kappa): PROVED\n"
+            "  phi = -90deg: R unchanged by omega -> omega + t, kappa -> kappa + t: PROVED (9 "
+            "entries)\n"
+            "summary: the structure the formulas read: PROVED (11 of 11 claims proved); the "
+            "formulas follow from it where cos(phi) > 0\n");
+  const auto j = nlohmann::json::parse(run_derivcheck({"matrix", "zxz", "--angles", "phi,theta,psi",
+                                                       "--inverse", "--format", "json"})
+                                           .out);
+  EXPECT_EQ(j["inverse"]["formulas"][0]["angle"], "theta");
+  EXPECT_EQ(j["inverse"]["formulas"][0]["formula"], "acos(a33)");
+  EXPECT_EQ(j["inverse"]["gimbal_lock"]["condition"], "sin(theta) = 0");
+  EXPECT_EQ(j["inverse"]["structure"]["verdict"], "PROVED");
+}
+
+// ----------------------------------------------------------------------------
+// Generated code against the symbolic matrix at random points
+
+struct Case {
+  std::vector<std::string> args;  ///< after "matrix"
+  std::vector<std::string> names;
+  std::string function;
+};
+
+const std::vector<Case>& code_cases() {
+  static const std::vector<Case> cases{
+      {{"xyz"}, {"omega", "phi", "kappa"}, "rotation_matrix"},
+      {{"zyx", "--extrinsic", "--angles", "a,b,c"}, {"a", "b", "c"}, "rotation_matrix"},
+      {{"zxz", "--angles", "phi,theta,psi", "--active"},
+       {"phi", "theta", "psi"},
+       "rotation_matrix"},
+      {{"yxy", "--extrinsic", "--angles", "alpha,beta,gamma"},
+       {"alpha", "beta", "gamma"},
+       "rotation_matrix"},
+      {{"xzyx", "--angles", "t1,t2,t3,t2"}, {"t1", "t2", "t3"}, "rotation_matrix"},
+      {{"xyz", "--derivative", "phi"}, {"omega", "phi", "kappa"}, "rotation_matrix_d_phi"},
+      {{"zxz", "--derivative", "omega", "--extrinsic"},
+       {"omega", "phi", "kappa"},
+       "rotation_matrix_d_omega"},
+      {{"xyz", "--small-angle"}, {"omega", "phi", "kappa"}, "rotation_matrix_small_angle"},
+  };
+  return cases;
+}
+
+// The case's nine entries, as `matrix ... --format json` prints them
+// symbolically, evaluated with GiNaC at `point` (one value per name).
+std::array<double, 9> symbolic_values(const Case& c, const std::vector<double>& point) {
+  std::vector<std::string> args{"matrix"};
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  args.insert(args.end(), {"--format", "json"});
+  const auto r = run_derivcheck(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& m = j.contains("derivative")    ? j["derivative"]["matrix"]
+                  : j.contains("small_angle") ? j["small_angle"]["matrix"]
+                                              : j["matrix"];
+  expr::SymbolTable table;
+  GiNaC::exmap at;
+  for (std::size_t k = 0; k < c.names.size(); ++k) {
+    at[table.declare(c.names[k])] = GiNaC::numeric(point[k]);
+  }
+  std::array<double, 9> values{};
+  for (std::size_t k = 0; k < 9; ++k) {
+    const GiNaC::ex e = expr::parse_expression(m[k / 3][k % 3].get<std::string>(), table);
+    values[k] = GiNaC::ex_to<GiNaC::numeric>(e.subs(at).evalf()).to_double();
+  }
+  return values;
+}
+
+std::vector<std::vector<double>> random_points(std::size_t count, std::size_t names) {
+  std::mt19937 random(1963);
+  std::uniform_real_distribution<double> angle(-3.2, 3.2);
+  std::vector<std::vector<double>> points(count);
+  for (auto& p : points)
+    for (std::size_t k = 0; k < names; ++k) p.push_back(angle(random));
+  return points;
+}
+
+std::string code_of(const Case& c, const std::string& format) {
+  std::vector<std::string> args{"matrix"};
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  args.insert(args.end(), {"--format", format});
+  const auto r = run_derivcheck(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.out;
+}
+
+TEST(MatrixCommand, GeneratedCAgreesWithTheSymbolicMatrixAtRandomPoints) {
+  if (!std::filesystem::exists("/usr/bin/cc")) GTEST_SKIP() << "no C compiler";
+  const std::filesystem::path dir = dc::test::make_temp_dir();
+  for (const auto& c : code_cases()) {
+    const std::string code = code_of(c, "c");
+    std::string parameters;
+    for (const auto& n : c.names) parameters += "double " + n + ", ";
+    EXPECT_THAT(code, HasSubstr("void " + c.function + "(" + parameters + "double m[3][3]) {\n"));
+    const auto points = random_points(5, c.names.size());
+    std::ostringstream main;
+    main << code << "\n#include <stdio.h>\nint main(void) {\n  double m[3][3];\n";
+    for (const auto& p : points) {
+      main << "  " << c.function << "(";
+      for (const double v : p) main << std::setprecision(17) << v << ", ";
+      main << "m);\n  for (int i = 0; i < 3; ++i)\n    for (int j = 0; j < 3; ++j) "
+              "printf(\"%.17g\\n\", m[i][j]);\n";
+    }
+    main << "  return 0;\n}\n";
+    std::ofstream(dir / "code.c") << main.str();
+    const auto cc = dc::test::run_binary(
+        "/usr/bin/cc", {"-std=c99", "-Wall", "-Werror", "-o", (dir / "code").string(),
+                        (dir / "code.c").string(), "-lm"});
+    ASSERT_EQ(cc.exit_code, 0) << cc.err << main.str();
+    const auto values = lines_of(dc::test::run_binary((dir / "code").string(), {}).out);
+    ASSERT_EQ(values.size(), 9 * points.size());
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      const auto expected = symbolic_values(c, points[p]);
+      for (std::size_t k = 0; k < 9; ++k) {
+        EXPECT_NEAR(std::stod(values[9 * p + k]), expected[k], 1e-13)
+            << c.function << " " << c.args[0] << " entry " << k;
+      }
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MatrixCommand, GeneratedPythonAgreesWithTheSymbolicMatrixAtRandomPoints) {
+  if (!std::filesystem::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  for (const auto& c : code_cases()) {
+    const std::string code = code_of(c, "python");
+    std::string parameters;
+    for (const auto& n : c.names) parameters += (parameters.empty() ? "" : ", ") + n;
+    EXPECT_THAT(code, HasSubstr("\ndef " + c.function + "(" + parameters + "):\n"));
+    const auto points = random_points(5, c.names.size());
+    std::ostringstream script;
+    script << code << "\n";
+    for (const auto& p : points) {
+      script << "for row in " << c.function << "(";
+      for (const double v : p) script << std::setprecision(17) << v << ", ";
+      script << "):\n    for v in row:\n        print(repr(float(v)))\n";
+    }
+    const auto run = dc::test::run_binary("/usr/bin/python3", {"-c", script.str()});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto values = lines_of(run.out);
+    ASSERT_EQ(values.size(), 9 * points.size());
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      const auto expected = symbolic_values(c, points[p]);
+      for (std::size_t k = 0; k < 9; ++k) {
+        EXPECT_NEAR(std::stod(values[9 * p + k]), expected[k], 1e-13)
+            << c.function << " " << c.args[0] << " entry " << k;
+      }
+    }
+  }
 }
 
 }  // namespace

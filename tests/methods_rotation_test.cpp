@@ -15,6 +15,7 @@
 #include "methods/modular_rotation.hpp"
 #include "methods/orthogonality.hpp"
 #include "methods/rotation.hpp"
+#include "support/paper_formulas.hpp"
 #include "trig/budget.hpp"
 #include "trig/decide.hpp"
 #include "trig/modular_field.hpp"
@@ -214,18 +215,10 @@ TEST(ElementaryPassive, MatchesThePaperSigns) {
 // Tewinkel's nine formulas, eqs. (3)-(11), for omega about x*, phi about
 // y*', kappa about z.
 TEST(RotationMatrix, PaperOmegaPhiKappaFormulas) {
-  const std::array<const char*, 9> paper{"cos(phi)*cos(kappa)",
-                                         "cos(omega)*sin(kappa) + sin(omega)*sin(phi)*cos(kappa)",
-                                         "sin(omega)*sin(kappa) - cos(omega)*sin(phi)*cos(kappa)",
-                                         "-cos(phi)*sin(kappa)",
-                                         "cos(omega)*cos(kappa) - sin(omega)*sin(phi)*sin(kappa)",
-                                         "sin(omega)*cos(kappa) + cos(omega)*sin(phi)*sin(kappa)",
-                                         "sin(phi)",
-                                         "-sin(omega)*cos(phi)",
-                                         "cos(omega)*cos(phi)"};
   const Matrix3 r = computed("xyz", Convention::intrinsic);
   Matrix3 expected;
-  for (std::size_t k = 0; k < 9; ++k) expected[k / 3][k % 3] = angles().parse(paper[k]);
+  for (std::size_t k = 0; k < 9; ++k)
+    expected[k / 3][k % 3] = angles().parse(test::paper_formulas[k]);
   expect_matrices_proved_equal(r, expected, "paper xyz");
   // The comparison can fail: a12 with the sign of its second term flipped.
   const auto wrong =

@@ -8,7 +8,8 @@ add_library(dc_cli STATIC
   verify_command.cpp
   check_paths.cpp
   report_command.cpp
-  explain_command.cpp)
+  explain_command.cpp
+  identify_command.cpp)
 target_link_libraries(dc_cli
   PUBLIC dc_methods dc_report dc_derivation
   PRIVATE dc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -79,6 +79,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     add_verify_command(app, streams, selected);
     add_report_command(app, streams, selected);
     add_explain_command(app, streams, selected);
+    add_identify_command(app, streams, selected);
     try {
       std::vector<std::string> args = separate_positionals(app, argc, argv);
       std::reverse(args.begin(), args.end());

@@ -22,5 +22,6 @@ void add_matrix_command(CLI::App& app, Streams streams, Action& selected);
 void add_verify_command(CLI::App& app, Streams streams, Action& selected);
 void add_report_command(CLI::App& app, Streams streams, Action& selected);
 void add_explain_command(CLI::App& app, Streams streams, Action& selected);
+void add_identify_command(CLI::App& app, Streams streams, Action& selected);
 
 }  // namespace dc::cli

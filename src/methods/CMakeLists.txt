@@ -1,7 +1,15 @@
 # Trusted: rotation conventions and matrix products, built on the kernel.
 add_library(dc_methods STATIC
   rotation.cpp
+  matrix_claims.cpp
   orthogonality.cpp
+  conventions.cpp
+  # Which convention a table is: every candidate decided entry by entry.
+  identify.cpp
+  derivative.cpp
+  small_angle.cpp
+  # Angle-recovery formulas read off the proved matrix structure.
+  inverse.cpp
   # Randomized modular test for long chains; uses only trig/modular_field.
   modular_rotation.cpp)
 target_link_libraries(dc_methods PUBLIC dc_trig PRIVATE dc_warnings)
