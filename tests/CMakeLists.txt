@@ -11,7 +11,7 @@ target_link_libraries(derivcheck_fault_injected PRIVATE dc_cli dc_warnings)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS test_sources)
   get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source} support/test_support.cpp)
+  add_executable(${name} ${source} support/test_support.cpp support/derivation_mutants.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE dc_cli dc_kernel dc_derivation dc_report nlohmann_json::nlohmann_json tinyxml2::tinyxml2
                         GTest::gtest GTest::gmock GTest::gtest_main dc_warnings)

@@ -136,6 +136,8 @@ TEST(CliVerify, EveryFormatParses) {
   EXPECT_EQ(j.at("verdict"), "PROVED");
   EXPECT_EQ(j.at("derivations").size(), 3u);
   EXPECT_EQ(j.at("comparisons").size(), 9u);
+  for (const auto& c : j.at("comparisons"))
+    EXPECT_EQ(c.at("matrix"), "xyz intrinsic (omega, phi, kappa)");
 
   const auto junit = run_derivcheck(verify_args({"--format", "junit"}, true_files()));
   EXPECT_EQ(junit.exit_code, 0);

@@ -14,6 +14,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "support/derivation_mutants.hpp"
 #include "support/test_support.hpp"
 
 namespace dc::kernel {
@@ -31,20 +32,6 @@ CheckedDerivation check_file(const std::string& relative) {
 CheckedDerivation check_text(const std::string& text) {
   return check(
       std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
-}
-
-std::string read(const std::string& relative) {
-  std::ifstream in(test::source_path(relative));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::set<std::string> failing_steps(const CheckedDerivation& d) {
-  std::set<std::string> ids;
-  for (const auto& s : d.steps())
-    if (s.verdict() != Verdict::proved) ids.insert(s.id());
-  return ids;
 }
 
 TEST(KernelCheck, ThePapersSphericalDerivationIsProvedClaimByClaim) {
@@ -95,6 +82,29 @@ TEST(KernelCheck, TheOtherTwoMethodsAreProvedAndAllThreeAgree) {
   }
 }
 
+// A derivation of another convention is compared only with its own kind: the
+// z-x-z entries differ from omega-phi-kappa's, and must not be called REFUTED.
+TEST(KernelCheck, MethodsAreComparedOnlyWithinOneConvention) {
+  const CheckedDerivation s = check_file(spherical);
+  const CheckedDerivation z = check_file("derivations/zxz-euler-angles-spherical.toml");
+  const CheckedDerivation p = check_file(products);
+  EXPECT_EQ(matrix_of(s.model()), "xyz intrinsic (omega, phi, kappa)");
+  EXPECT_EQ(matrix_of(z.model()), "zxz intrinsic (phi, theta, psi)");
+  const auto comparisons = compare_methods({&s, &z, &p});
+  ASSERT_EQ(comparisons.size(), 9u);
+  for (const auto& c : comparisons) {
+    EXPECT_EQ(c.matrix(), "xyz intrinsic (omega, phi, kappa)") << c.entry();
+    EXPECT_EQ(c.claim().verdict(), Verdict::proved) << c.entry();
+    EXPECT_EQ(c.values().size(), 2u) << c.entry();
+  }
+  // Two z-x-z derivations are compared with each other.
+  const CheckedDerivation z2 = check_file("derivations/zxz-euler-angles-spherical.toml");
+  const auto own = compare_methods({&z, &s, &z2});
+  ASSERT_EQ(own.size(), 9u);
+  EXPECT_EQ(own.front().matrix(), "zxz intrinsic (phi, theta, psi)");
+  for (const auto& c : own) EXPECT_EQ(c.claim().verdict(), Verdict::proved) << c.entry();
+}
+
 struct Defect {
   const char* file;
   const char* step;
@@ -109,7 +119,7 @@ TEST_P(KernelFailCorpus, FailsExactlyItsStepAndClaim) {
   const Defect& defect = GetParam();
   const CheckedDerivation d = check_file(std::string("tests/corpus/fail/") + defect.file);
   EXPECT_EQ(d.verdict(), Verdict::refuted);
-  EXPECT_EQ(failing_steps(d), std::set<std::string>{defect.step});
+  EXPECT_EQ(test::failing_steps(d), std::set<std::string>{defect.step});
   bool found = false;
   for (const auto& s : d.steps()) {
     for (const auto& c : s.claims()) {
@@ -156,46 +166,18 @@ TEST(KernelCheck, ARangeFailureGivesAPointInsideTheDomain) {
   }
 }
 
-// Byte offset of a 1-based line and code-point column.
-std::size_t offset_of(const std::string& text, derivation::SourcePosition p) {
-  std::size_t offset = 0;
-  for (std::size_t line = 1; line < p.line; ++line) offset = text.find('\n', offset) + 1;
-  for (std::size_t column = 1; column < p.column; ++column) {
-    ++offset;
-    while (offset < text.size() && (static_cast<unsigned char>(text[offset]) & 0xC0u) == 0x80u)
-      ++offset;
-  }
-  return offset;
-}
-
 // The acceptance test: flip any one sign (+ to -, - to +) in any
 // expression of the paper's steps, and exactly the step holding it fails.
 TEST(KernelCheck, EverySignFlipInThePapersFileFailsItsStep) {
-  const std::string text = read(spherical);
+  const std::string text = test::read_source(spherical);
   const derivation::Derivation model = derivation::load_text(text, spherical);
-  std::size_t mutants = 0;
-  for (const auto& step : model.spherical_steps) {
-    std::vector<const derivation::Expression*> mine;
-    for (const auto& c : step.claims)
-      if (c.value) mine.push_back(&*c.value);
-    mine.push_back(&step.instance);
-    mine.push_back(&step.result);
-    for (const auto* e : mine) {
-      const std::size_t start = offset_of(text, e->position);
-      ASSERT_EQ(text.substr(start, e->text.size()), e->text);
-      for (std::size_t i = 0; i < e->text.size(); ++i) {
-        if (e->text[i] != '+' && e->text[i] != '-') continue;
-        std::string mutant = text;
-        mutant[start + i] = e->text[i] == '+' ? '-' : '+';
-        const CheckedDerivation d = check_text(mutant);
-        EXPECT_EQ(failing_steps(d), std::set<std::string>{step.id.text})
-            << "flipped sign " << i << " of '" << e->text << "' in step " << step.id.text;
-        ++mutants;
-      }
-    }
+  const std::vector<test::SignFlip> flips = test::sign_flips(text, model);
+  for (const auto& flip : flips) {
+    EXPECT_EQ(test::failing_steps(check_text(flip.mutant)), std::set<std::string>{flip.step})
+        << "flipped sign " << flip.index << " of '" << flip.expression << "' in step " << flip.step;
   }
   // Every sign of the 27 expressions of the nine steps.
-  EXPECT_EQ(mutants, 38u);
+  EXPECT_EQ(flips.size(), 38u);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "kernel/check.hpp"
 
+#include <algorithm>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -38,8 +40,18 @@ CheckedDerivation check(std::shared_ptr<const derivation::Derivation> model,
   throw std::logic_error("unknown method");
 }
 
-std::vector<Comparison> compare_methods(const std::vector<const CheckedDerivation*>& derivations,
-                                        const CheckOptions& options) {
+std::string matrix_of(const derivation::Derivation& d) {
+  if (!d.reference) return "";
+  std::string angles;
+  for (const auto& a : d.reference->angles) angles += (angles.empty() ? "" : ", ") + a.text;
+  return d.reference->sequence.text + " " + d.reference->convention.text + " (" + angles + ")";
+}
+
+namespace {
+
+void compare_group(const std::string& matrix,
+                   const std::vector<const CheckedDerivation*>& derivations,
+                   const trig::IdentityDecider& decider, std::vector<Comparison>& result) {
   // Each file has its own symbol table; compare in one, by symbol name.
   expr::SymbolTable common;
   std::vector<GiNaC::exmap> renames;
@@ -49,11 +61,6 @@ std::vector<Comparison> compare_methods(const std::vector<const CheckedDerivatio
       rename[s] = common.declare(s.get_name(), d->model().symbols->tex_of(s));
     renames.push_back(rename);
   }
-  trig::DecideOptions decide_options;
-  decide_options.work_units = options.work_units;
-  const trig::IdentityDecider decider(decide_options);
-
-  std::vector<Comparison> result;
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
       const std::string entry = "a" + std::to_string(i + 1) + std::to_string(j + 1);
@@ -80,9 +87,33 @@ std::vector<Comparison> compare_methods(const std::vector<const CheckedDerivatio
                                                 values[k].first + " against " + values[0].first));
         }
       }
-      result.push_back(detail::ResultMaker::comparison(entry, std::move(values), std::move(claim)));
+      result.push_back(
+          detail::ResultMaker::comparison(entry, matrix, std::move(values), std::move(claim)));
     }
   }
+}
+
+}  // namespace
+
+std::vector<Comparison> compare_methods(const std::vector<const CheckedDerivation*>& derivations,
+                                        const CheckOptions& options) {
+  // Groups in order of first appearance, so output follows the files' order.
+  std::vector<std::pair<std::string, std::vector<const CheckedDerivation*>>> groups;
+  for (const auto* d : derivations) {
+    const std::string matrix = matrix_of(d->model());
+    auto it = std::find_if(groups.begin(), groups.end(),
+                           [&](const auto& g) { return g.first == matrix; });
+    if (it == groups.end()) {
+      groups.push_back({matrix, {}});
+      it = std::prev(groups.end());
+    }
+    it->second.push_back(d);
+  }
+  trig::DecideOptions decide_options;
+  decide_options.work_units = options.work_units;
+  const trig::IdentityDecider decider(decide_options);
+  std::vector<Comparison> result;
+  for (const auto& [matrix, members] : groups) compare_group(matrix, members, decider, result);
   return result;
 }
 

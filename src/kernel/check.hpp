@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "derivation/model.hpp"
@@ -25,8 +26,15 @@ struct CheckOptions {
 [[nodiscard]] CheckedDerivation check(std::shared_ptr<const derivation::Derivation> model,
                                       const CheckOptions& options = {});
 
+/// The matrix a derivation states, as Comparison::matrix names it:
+/// "xyz intrinsic (omega, phi, kappa)", or "" without a reference.
+[[nodiscard]] std::string matrix_of(const derivation::Derivation& d);
+
 /// Compares the a_ij stated by several derivations, entry by entry: one
-/// Comparison per entry stated by at least two of them.
+/// Comparison per entry stated by at least two derivations of one matrix.
+/// Derivations are grouped by their declared reference (sequence, convention,
+/// angles), so a z-x-z derivation is never held against omega-phi-kappa;
+/// those that declare none form one group.
 [[nodiscard]] std::vector<Comparison> compare_methods(
     const std::vector<const CheckedDerivation*>& derivations, const CheckOptions& options = {});
 

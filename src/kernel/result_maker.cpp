@@ -134,11 +134,12 @@ CheckedDerivation ResultMaker::derivation(
   return d;
 }
 
-Comparison ResultMaker::comparison(std::string entry,
+Comparison ResultMaker::comparison(std::string entry, std::string matrix,
                                    std::vector<std::pair<std::string, std::string>> values,
                                    ClaimResult claim) {
   Comparison c;
   c.entry_ = std::move(entry);
+  c.matrix_ = std::move(matrix);
   c.values_ = std::move(values);
   c.claim_ = std::make_shared<ClaimResult>(std::move(claim));
   return c;

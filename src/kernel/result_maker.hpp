@@ -36,7 +36,7 @@ class ResultMaker {
       std::vector<StepResult> steps,
       const std::array<std::array<std::optional<GiNaC::ex>, 3>, 3>& matrix);
 
-  static Comparison comparison(std::string entry,
+  static Comparison comparison(std::string entry, std::string matrix,
                                std::vector<std::pair<std::string, std::string>> values,
                                ClaimResult claim);
 };

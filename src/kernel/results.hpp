@@ -120,6 +120,9 @@ class [[nodiscard]] CheckedDerivation {
 class [[nodiscard]] Comparison {
  public:
   [[nodiscard]] const std::string& entry() const { return entry_; }  ///< "a11"
+  /// The rotation convention compared, e.g. "xyz intrinsic (omega, phi, kappa)";
+  /// empty for derivations that declare no reference.
+  [[nodiscard]] const std::string& matrix() const { return matrix_; }
   /// (method, value printed) for each derivation stating the entry.
   [[nodiscard]] const std::vector<std::pair<std::string, std::string>>& values() const {
     return values_;
@@ -130,6 +133,7 @@ class [[nodiscard]] Comparison {
   friend class detail::ResultMaker;
   Comparison() = default;
   std::string entry_;
+  std::string matrix_;
   std::vector<std::pair<std::string, std::string>> values_;
   std::shared_ptr<ClaimResult> claim_;
 };

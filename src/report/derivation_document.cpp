@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 
+#include "kernel/check.hpp"
 #include "report/claim_text.hpp"
 #include "report/notation.hpp"
 #include "report/simplification.hpp"
@@ -394,18 +395,23 @@ void product_method(Document& doc, const CheckedFile& file) {
                       "times column of its factors.")});
 }
 
-void comparison(Document& doc, const VerificationReport& report) {
+/// The comparisons of `matrix` only: other conventions are not this matrix.
+void comparison(Document& doc, const VerificationReport& report, const std::string& matrix) {
   doc.heading(2, {text("The three methods, entry by entry")});
-  if (report.comparisons.empty()) {
+  std::vector<const kernel::Comparison*> compared;
+  for (const auto& c : report.comparisons)
+    if (c.matrix() == matrix) compared.push_back(&c);
+  if (compared.empty()) {
     doc.paragraph({text("Only one method was given; nothing to compare.")});
     return;
   }
   std::vector<std::vector<Paragraph>> rows{{{text("Entry")}}};
   std::vector<std::string> methods;
-  for (const auto& [method, value] : report.comparisons.front().values()) methods.push_back(method);
+  for (const auto& [method, value] : compared.front()->values()) methods.push_back(method);
   for (const auto& m : methods) rows[0].push_back({text(m)});
   rows[0].push_back({text("Equal")});
-  for (const auto& c : report.comparisons) {
+  for (const auto* cp : compared) {
+    const auto& c = *cp;
     std::vector<Paragraph> row{{math(entry_latex(c.entry()))}};
     for (const auto& [method, value] : c.values()) row.push_back({code(value)});
     row.push_back({verdict_span(c.claim().verdict())});
@@ -479,7 +485,9 @@ Document derivation_document(const VerificationReport& report) {
     substitution_method(doc, *s);
   if (const auto* p = first_with(report, derivation::Method::matrix_product))
     product_method(doc, *p);
-  comparison(doc, report);
+  comparison(doc, report,
+             spherical ? kernel::matrix_of(spherical->derivation.model())
+                       : (report.comparisons.empty() ? "" : report.comparisons.front().matrix()));
   if (spherical) conditions(doc, spherical->derivation.model());
   colophon(doc);
   return doc;

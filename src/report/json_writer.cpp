@@ -82,6 +82,7 @@ Json comparison_json(const kernel::Comparison& c) {
     values[key] = value;
   }
   Json j{{"entry", c.entry()},
+         {"matrix", c.matrix()},
          {"verdict", trig::to_string(c.claim().verdict())},
          {"message", c.claim().message()},
          {"values", values}};

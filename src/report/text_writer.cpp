@@ -55,6 +55,30 @@ void write_derivation(std::ostream& out, const CheckedFile& file, const TextOpti
   write_steps(out, file, options);
 }
 
+/// The summary line of one matrix's comparisons; `label` names the matrix
+/// when the run compared more than one.
+void write_agreement(std::ostream& out, const std::vector<const kernel::Comparison*>& group,
+                     const std::string& label) {
+  std::string agreeing;
+  std::size_t agree_count = 0;
+  for (const auto* c : group) {
+    if (c->claim().verdict() != kernel::Verdict::proved) continue;
+    agreeing += (agreeing.empty() ? "" : ", ") + c->entry();
+    ++agree_count;
+  }
+  const std::size_t total = group.size();
+  const std::string of = label.empty() ? "" : " of " + label;
+  if (agree_count == 0) {
+    out << "methods" << of << " agree on no entry (0 of " << total << " entries)\n";
+  } else if (agree_count == total) {
+    out << "methods" << of << " agree on " << agreeing << ": PROVED (" << total
+        << (total == 1 ? " entry)\n" : " entries)\n");
+  } else {
+    out << "methods" << of << " agree on " << agreeing << ": PROVED (" << agree_count << " of "
+        << total << " entries)\n";
+  }
+}
+
 void write_comparisons(std::ostream& out, const VerificationReport& report,
                        const TextOptions& options) {
   if (report.comparisons.empty()) {
@@ -63,30 +87,19 @@ void write_comparisons(std::ostream& out, const VerificationReport& report,
     }
     return;
   }
-  std::string agreeing;
-  std::size_t agree_count = 0;
+  std::vector<std::pair<std::string, std::vector<const kernel::Comparison*>>> groups;
   for (const auto& c : report.comparisons) {
+    if (groups.empty() || groups.back().first != c.matrix()) groups.push_back({c.matrix(), {}});
+    groups.back().second.push_back(&c);
     const auto& claim = c.claim();
-    if (claim.verdict() == kernel::Verdict::proved) {
-      agreeing += (agreeing.empty() ? "" : ", ") + c.entry();
-      ++agree_count;
-    }
     if (!shown(claim, options)) continue;
     out << "comparison " << c.entry() << ": " << trig::to_string(claim.verdict()) << ": "
         << what_and_message(claim) << '\n';
     for (const auto& [method, value] : c.values()) out << "    " << method << ": " << value << '\n';
     for (const auto& d : claim_details(claim)) out << "    " << d << '\n';
   }
-  const std::size_t total = report.comparisons.size();
-  if (agree_count == 0) {
-    out << "methods agree on no entry (0 of " << total << " entries)\n";
-  } else if (agree_count == total) {
-    out << "methods agree on " << agreeing << ": PROVED (" << total
-        << (total == 1 ? " entry)\n" : " entries)\n");
-  } else {
-    out << "methods agree on " << agreeing << ": PROVED (" << agree_count << " of " << total
-        << " entries)\n";
-  }
+  for (const auto& [matrix, group] : groups)
+    write_agreement(out, group, groups.size() > 1 ? matrix : "");
 }
 
 }  // namespace

@@ -1,0 +1,61 @@
+#include "support/derivation_mutants.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "support/test_support.hpp"
+
+namespace dc::test {
+
+std::string read_source(const std::string& relative) {
+  std::ifstream in(source_path(relative));
+  if (!in) throw std::runtime_error("cannot read " + relative);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t offset_of(const std::string& text, derivation::SourcePosition p) {
+  std::size_t offset = 0;
+  for (std::size_t line = 1; line < p.line; ++line) offset = text.find('\n', offset) + 1;
+  for (std::size_t column = 1; column < p.column; ++column) {
+    ++offset;
+    // Skip UTF-8 continuation bytes: columns count code points.
+    while (offset < text.size() && (static_cast<unsigned char>(text[offset]) & 0xC0u) == 0x80u)
+      ++offset;
+  }
+  return offset;
+}
+
+std::set<std::string> failing_steps(const kernel::CheckedDerivation& d) {
+  std::set<std::string> ids;
+  for (const auto& s : d.steps())
+    if (s.verdict() != kernel::Verdict::proved) ids.insert(s.id());
+  return ids;
+}
+
+std::vector<SignFlip> sign_flips(const std::string& text, const derivation::Derivation& model) {
+  std::vector<SignFlip> flips;
+  for (const auto& step : model.spherical_steps) {
+    std::vector<const derivation::Expression*> expressions;
+    for (const auto& c : step.claims)
+      if (c.value) expressions.push_back(&*c.value);
+    expressions.push_back(&step.instance);
+    expressions.push_back(&step.result);
+    for (const auto* e : expressions) {
+      const std::size_t start = offset_of(text, e->position);
+      if (text.compare(start, e->text.size(), e->text) != 0)
+        throw std::logic_error("expression '" + e->text + "' is not at its position");
+      for (std::size_t i = 0; i < e->text.size(); ++i) {
+        if (e->text[i] != '+' && e->text[i] != '-') continue;
+        std::string mutant = text;
+        mutant[start + i] = e->text[i] == '+' ? '-' : '+';
+        flips.push_back({step.id.text, e->text, i, std::move(mutant)});
+      }
+    }
+  }
+  return flips;
+}
+
+}  // namespace dc::test
