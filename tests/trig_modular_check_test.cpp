@@ -6,6 +6,8 @@
 #include <vector>
 
 #include <cln/integer.h>
+#include <cln/integer_io.h>
+#include <cln/numtheory.h>
 #include <gtest/gtest.h>
 
 #include "trig/modular_check.hpp"
@@ -366,6 +368,38 @@ TEST(TrigModularField, FieldRejectsBadModulus) {
   EXPECT_THROW(mod::Field(cln::cl_I(13)), std::invalid_argument);  // 13 = 1 (mod 4)
   EXPECT_THROW(mod::Field(cln::cl_I(15)), std::invalid_argument);  // not prime
   EXPECT_NO_THROW(mod::Field(cln::cl_I(7)));
+}
+
+// The hand-written 128-bit test decides exactly CLN's predicate: random odd
+// numbers of 65 to 128 bits, primes, products of two primes, and the strong
+// pseudoprimes to the first 12 and 13 prime bases (Sorenson and Webster).
+TEST(TrigModularField, ProbablePrimeIsClnsPredicate) {
+  mod::DeterministicRng rng(20261212);
+  std::size_t primes = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const std::size_t bits = 65 + static_cast<std::size_t>(k % 64);
+    const cln::cl_I n = cln::ash(cln::cl_I(1), static_cast<sintC>(bits - 1)) +
+                        rng.random_bits(bits - 1) + (k % 2 == 0 ? 0 : 1);
+    const bool expected = cln::isprobprime(n);
+    primes += expected ? 1 : 0;
+    ASSERT_EQ(mod::probable_prime(n), expected) << n;
+    const cln::cl_I next = cln::nextprobprime(n);
+    if (cln::integer_length(next) <= 128) {
+      ASSERT_TRUE(mod::probable_prime(next)) << next;
+    }
+  }
+  EXPECT_GT(primes, 10u);  // the sample holds primes as well as composites
+  const cln::cl_I p64 = cln::nextprobprime(cln::expt_pos(cln::cl_I(2), 63));
+  const cln::cl_I q64 = cln::nextprobprime(p64 + 1000);
+  EXPECT_FALSE(mod::probable_prime(p64 * q64));
+  EXPECT_TRUE(mod::probable_prime(cln::expt_pos(cln::cl_I(2), 127) - 1));
+  EXPECT_TRUE(mod::probable_prime(cln::expt_pos(cln::cl_I(2), 89) - 1));
+  EXPECT_FALSE(mod::probable_prime(cln::expt_pos(cln::cl_I(2), 128) - 1));
+  EXPECT_FALSE(mod::probable_prime(cln::cl_I("318665857834031151167461")));
+  EXPECT_FALSE(mod::probable_prime(cln::cl_I("3317044064679887385961981")));
+  // Outside 2^64 ... 2^128 it is CLN's own test.
+  EXPECT_TRUE(mod::probable_prime(cln::cl_I(7)));
+  EXPECT_FALSE(mod::probable_prime(cln::cl_I(15)));
 }
 
 }  // namespace

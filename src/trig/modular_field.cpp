@@ -1,6 +1,7 @@
 #include "trig/modular_field.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include <cln/numtheory.h>
@@ -31,7 +32,152 @@ const std::vector<std::uint32_t>& small_primes() {
 
 cln::cl_I from_word(std::uint64_t word) { return cln::cl_I(static_cast<unsigned long long>(word)); }
 
+// ---------------------------------------------------------------------------
+// Primality of the moduli, 2^64 <= n < 2^128 (every prime choose_prime
+// returns by default has 127 or 128 bits).
+//
+// cln::isprobprime(n) for such n is: n odd, no prime factor 3 ... 67 (trial
+// division), and n a strong probable prime to the 50 bases 2, 3, 5, ..., 229
+// (cl_miller_rabin_test(n, 50): base 2, then CLN's table of odd primes),
+// error below 4^-50. probable_prime decides exactly that predicate, the same
+// bases in the same order, in two-word Montgomery arithmetic instead of
+// CLN's general modular integers: a prime search did some 12 million
+// instructions per 127-bit prime in CLN, most of a whole `verify` of the
+// paper. Other sizes go to cln::isprobprime itself.
+
+__extension__ typedef unsigned __int128 u128;  // GCC and Clang; __extension__ for -Wpedantic
+
+constexpr std::array<std::uint32_t, 50> miller_rabin_bases = {
+    2,   3,   5,   7,   11,  13,  17,  19,  23,  29,  31,  37,  41,  43,  47,  53,  59,
+    61,  67,  71,  73,  79,  83,  89,  97,  101, 103, 107, 109, 113, 127, 131, 137, 139,
+    149, 151, 157, 163, 167, 173, 179, 181, 191, 193, 197, 199, 211, 223, 227, 229};
+constexpr std::uint32_t trial_division_bound = 70;  // CLN's trialdivide_limit
+
+// Z/nZ for odd n, 2^64 <= n < 2^128, in Montgomery form x*R mod n, R = 2^128.
+class Montgomery {
+ public:
+  explicit Montgomery(u128 n) : n_(n) {
+    // inverse = n^-1 mod 2^128 by Newton's iteration: n*n = 1 (mod 8), and
+    // each step doubles the correct low bits (3, 6, ..., 192).
+    u128 inverse = n;
+    for (int step = 0; step < 6; ++step) inverse *= 2 - n * inverse;
+    minus_inverse_ = 0 - inverse;
+    one_ = (0 - n) % n;  // R mod n = (2^128 - n) mod n
+    r_squared_ = one_;   // R^2 mod n by 128 doublings of R mod n
+    for (int bit = 0; bit < 128; ++bit) r_squared_ = add(r_squared_, r_squared_);
+  }
+
+  [[nodiscard]] u128 one() const { return one_; }
+  [[nodiscard]] u128 minus_one() const { return n_ - one_; }
+  [[nodiscard]] u128 from(u128 a) const { return multiply(a % n_, r_squared_); }
+
+  // a + b mod n for a, b < n.
+  [[nodiscard]] u128 add(u128 a, u128 b) const {
+    const u128 sum = a + b;
+    const bool carry = sum < a;
+    return (carry || sum >= n_) ? sum - n_ : sum;
+  }
+
+  // a*b/R mod n for a, b < n (REDC of the 256-bit product).
+  [[nodiscard]] u128 multiply(u128 a, u128 b) const {
+    u128 high = 0;
+    u128 low = 0;
+    wide_product(a, b, high, low);
+    const u128 m = low * minus_inverse_;  // mod 2^128: low + m*n = 0 (mod R)
+    u128 mn_high = 0;
+    u128 mn_low = 0;
+    wide_product(m, n_, mn_high, mn_low);
+    // low + mn_low is 0 or R; it is R exactly when low != 0.
+    const u128 carry_in = low != 0 ? 1 : 0;
+    const u128 partial = high + mn_high;
+    const bool carry1 = partial < high;
+    const u128 t = partial + carry_in;
+    const bool carry2 = t < partial;
+    // (a*b + m*n)/R < 2n: one subtraction (mod 2^128 when it overflowed).
+    return (carry1 || carry2 || t >= n_) ? t - n_ : t;
+  }
+
+  [[nodiscard]] u128 power(u128 base, u128 exponent) const {
+    u128 result = one_;
+    for (int bit = 127; bit >= 0; --bit) {
+      result = multiply(result, result);
+      if (((exponent >> bit) & 1) != 0) result = multiply(result, base);
+    }
+    return result;
+  }
+
+ private:
+  static void wide_product(u128 a, u128 b, u128& high, u128& low) {
+    const auto a0 = static_cast<std::uint64_t>(a);
+    const auto a1 = static_cast<std::uint64_t>(a >> 64);
+    const auto b0 = static_cast<std::uint64_t>(b);
+    const auto b1 = static_cast<std::uint64_t>(b >> 64);
+    const u128 p00 = static_cast<u128>(a0) * b0;
+    const u128 p01 = static_cast<u128>(a0) * b1;
+    const u128 p10 = static_cast<u128>(a1) * b0;
+    const u128 p11 = static_cast<u128>(a1) * b1;
+    const u128 middle =
+        (p00 >> 64) + static_cast<std::uint64_t>(p01) + static_cast<std::uint64_t>(p10);
+    low = (middle << 64) | static_cast<std::uint64_t>(p00);
+    high = p11 + (p01 >> 64) + (p10 >> 64) + (middle >> 64);
+  }
+
+  u128 n_;
+  u128 minus_inverse_ = 0;
+  u128 one_ = 0;
+  u128 r_squared_ = 0;
+};
+
+// The strong probable-prime test of odd n > 2^64 to each base, as CLN's
+// cl_miller_rabin_test: n - 1 = 2^e * d with d odd; n passes for base a when
+// a^d = 1 or a^(d*2^r) = -1 for some 0 <= r < e.
+bool strong_probable_prime(u128 n) {
+  const Montgomery field(n);
+  u128 d = n - 1;
+  int e = 0;
+  while ((d & 1) == 0) {
+    d >>= 1;
+    ++e;
+  }
+  for (const std::uint32_t base : miller_rabin_bases) {
+    u128 b = field.power(field.from(base), d);
+    if (b == field.one() || b == field.minus_one()) continue;
+    bool passed = false;
+    for (int r = 1; r < e && !passed; ++r) {
+      b = field.multiply(b, b);
+      if (b == field.minus_one()) {
+        passed = true;
+      } else if (b == field.one()) {
+        return false;  // a nontrivial square root of 1: n is composite
+      }
+    }
+    if (!passed) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+// The last n found prime in this thread is remembered (the predicate is a
+// pure function of n), so that Field's own test of the prime choose_prime
+// has just returned costs nothing.
+bool probable_prime(const cln::cl_I& n) {
+  const uintC bits = cln::integer_length(n);
+  if (bits <= 64 || bits > 128 || cln::minusp(n)) return cln::isprobprime(n);
+  const u128 value = (static_cast<u128>(cln::cl_I_to_UQ(cln::ldb(n, cln::cl_byte(64, 64)))) << 64) |
+                     cln::cl_I_to_UQ(cln::ldb(n, cln::cl_byte(64, 0)));
+  thread_local u128 last_prime = 0;  // 0: none yet (0 is never tested here)
+  if (value == last_prime) return true;
+  if ((value & 1) == 0) return false;
+  for (const std::uint32_t p : miller_rabin_bases) {
+    if (p == 2) continue;
+    if (p > trial_division_bound) break;
+    if (value % p == 0) return false;
+  }
+  if (!strong_probable_prime(value)) return false;
+  last_prime = value;
+  return true;
+}
 
 // ---------------------------------------------------------------------------
 // DeterministicRng
@@ -56,7 +202,7 @@ cln::cl_I DeterministicRng::random_below(const cln::cl_I& bound) {
 // Field
 
 Field::Field(const cln::cl_I& prime) : prime_(prime) {
-  if (prime < 3 || cln::mod(prime, 4) != 3 || !cln::isprobprime(prime)) {
+  if (prime < 3 || cln::mod(prime, 4) != 3 || !probable_prime(prime)) {
     throw std::invalid_argument("modular field: the modulus must be a prime = 3 (mod 4)");
   }
   ring_ = cln::find_modint_ring(prime_);
@@ -253,7 +399,7 @@ std::optional<cln::cl_I> choose_prime(DeterministicRng& rng,
       cln::ash(cln::cl_I(1), static_cast<sintC>(bits - 1)) + rng.random_bits(bits - 1);
   cln::cl_I candidate = start + cln::mod(residue - start, modulus);
   for (int attempt = 0; attempt < 100000; ++attempt, candidate = candidate + modulus) {
-    if (!cln::isprobprime(candidate)) continue;
+    if (!probable_prime(candidate)) continue;
     const bool all_squares = std::all_of(primes.begin(), primes.end(), [&](const cln::cl_I& q) {
       return q == 1 || cln::jacobi(q, candidate) == 1;
     });

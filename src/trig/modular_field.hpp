@@ -127,6 +127,12 @@ struct PrimePower {
 /// radicand with no small factor). Throws std::invalid_argument for n < 1.
 [[nodiscard]] std::optional<std::vector<PrimePower>> factor_by_trial_division(const cln::cl_I& n);
 
+/// cln::isprobprime(n) for n > 0, the same predicate (trial division to 67,
+/// then the strong test to CLN's 50 bases), computed in 128-bit Montgomery
+/// arithmetic for 2^64 <= n < 2^128 (CLN's general code spent most of a
+/// `verify` there); other sizes go to CLN. Tested against CLN.
+[[nodiscard]] bool probable_prime(const cln::cl_I& n);
+
 /// Chooses a probable prime p = 3 (mod 4), of at least `min_bits` bits,
 /// for which every q in `must_be_squares` (primes, e.g. from
 /// factor_by_trial_division; duplicates are ignored) is a nonzero square mod
