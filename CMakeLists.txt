@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(DERIVCHECK_WERROR "Treat compiler warnings as errors" OFF)
 option(DERIVCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DERIVCHECK_TESTS "Build the test suite" ON)
+option(DERIVCHECK_BENCH "Build the Google Benchmark programs of bench/ (Debian libbenchmark-dev)" OFF)
 
 # GiNaC and CLN ship pkg-config files but no CMake packages (DESIGN.md §9).
 find_package(PkgConfig REQUIRED)
@@ -46,4 +47,8 @@ add_subdirectory(src/cli)         # untrusted: commands, output, exit codes
 if(DERIVCHECK_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DERIVCHECK_BENCH)
+  add_subdirectory(bench)
 endif()
