@@ -10,6 +10,7 @@ option(DERIVCHECK_WERROR "Treat compiler warnings as errors" OFF)
 option(DERIVCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DERIVCHECK_TESTS "Build the test suite" ON)
 option(DERIVCHECK_BENCH "Build the Google Benchmark programs of bench/ (Debian libbenchmark-dev)" OFF)
+option(DERIVCHECK_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments our code)" OFF)
 
 # GiNaC and CLN ship pkg-config files but no CMake packages (DESIGN.md §9).
 find_package(PkgConfig REQUIRED)
@@ -30,6 +31,20 @@ if(DERIVCHECK_SANITIZE)
   target_compile_options(dc_warnings INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(dc_warnings INTERFACE -fsanitize=address,undefined)
+  # GCC's instrumentation makes -Wmaybe-uninitialized misfire inside the
+  # standard library (std::regex's std::function at -O1); GCC's manual says
+  # sanitizers raise that warning's false positives. The default build keeps
+  # it, as an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(dc_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
+endif()
+if(DERIVCHECK_FUZZ)
+  # Coverage for libFuzzer in every first-party target (GiNaC and CLN stay
+  # uninstrumented); the fuzz targets themselves link the fuzzer's main.
+  target_compile_options(dc_warnings INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(dc_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
 # Layers, lowest first. Each is one library; a layer links only layers below it,
@@ -47,6 +62,10 @@ add_subdirectory(src/cli)         # untrusted: commands, output, exit codes
 if(DERIVCHECK_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DERIVCHECK_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(DERIVCHECK_BENCH)

@@ -32,6 +32,12 @@ void add_limit_options(CLI::App& command, LimitOptions& options) {
       ->check(CLI::PositiveNumber)
       ->group("Limits");
   command
+      .add_option("--max-file-bytes", options.max_file_bytes,
+                  "Maximum size of one derivation file in bytes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->group("Limits");
+  command
       .add_option("--max-work", options.work_units, "Work budget for one proof, in term products")
       ->capture_default_str()
       ->check(CLI::PositiveNumber)

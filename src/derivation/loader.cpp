@@ -51,19 +51,19 @@ std::string printable(std::string_view text, std::size_t max_code_points = 60) {
 
 std::string shown(std::string_view text) { return "'" + printable(text) + "'"; }
 
-// "x*, y*, z*", at most `max_names` of them.
-std::string joined(const std::vector<std::string>& names, std::size_t max_names = 20) {
+// "x*, y*, z*", at most `max_names` of them: a hostile file may have
+// thousands, and a message per name listing them all would be quadratic.
+constexpr std::size_t max_names_shown = 20;
+
+template <typename Names>
+std::string joined(const Names& names, std::size_t max_names = max_names_shown) {
   std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
+  std::size_t i = 0;
+  for (const auto& name : names) {
     if (i == max_names) return out + ", …";
-    out += (i == 0 ? "" : ", ") + printable(names[i]);
+    out += (i++ == 0 ? "" : ", ") + printable(name);
   }
   return out;
-}
-
-template <std::size_t N>
-std::string joined(const std::array<std::string_view, N>& names) {
-  return joined(std::vector<std::string>(names.begin(), names.end()));
 }
 
 std::string type_phrase(toml::node_type type) {
@@ -888,7 +888,10 @@ class Loader {
   void check_known_angle(const Name& name) {
     if (angle_names_.contains(name.text)) return;
     std::vector<std::string> angles;
-    for (const Angle& angle : derivation_.angles) angles.push_back(angle.name.text);
+    for (const Angle& angle : derivation_.angles) {
+      if (angles.size() > max_names_shown) break;
+      angles.push_back(angle.name.text);
+    }
     problems_.add(name.position,
                   "unknown angle " + shown(name.text) + " (angles: " + joined(angles) + ")");
   }
@@ -1314,19 +1317,17 @@ class Loader {
                                          "are matrices or products above it)");
       return;
     }
-    std::vector<std::string> matrices(matrix_names_.begin(), matrix_names_.end());
     problems_.add(
         factor.position,
-        "unknown factor " + shown(factor.text) + " (matrices: " + joined(matrices) +
+        "unknown factor " + shown(factor.text) + " (matrices: " + joined(matrix_names_) +
             (defined_products_.empty() ? "" : "; products so far: " + joined(defined_products_)) +
             ")");
   }
 
   void check_known_product(const Name& name) {
     if (!products_known_ || all_products_.contains(name.text)) return;
-    std::vector<std::string> products(all_products_.begin(), all_products_.end());
-    problems_.add(name.position,
-                  "unknown product " + shown(name.text) + " (products: " + joined(products) + ")");
+    problems_.add(name.position, "unknown product " + shown(name.text) +
+                                     " (products: " + joined(all_products_) + ")");
   }
 
   void read_product_steps(const toml::node* node) {
@@ -1437,7 +1438,7 @@ class Loader {
         report(*reader.optional("from"),
                std::string(first ? "'from' of the first rotation must be the 'coordinates'"
                                  : "'from' must be the previous rotation's 'to'") +
-                   " [" + joined(std::vector<std::string>(before->begin(), before->end())) + "]");
+                   " [" + joined(*before) + "]");
       }
     }
     std::optional<Frame> after;
@@ -1547,8 +1548,7 @@ class Loader {
         if (last && std::find(last->begin(), last->end(), defines->text) == last->end()) {
           problems_.add(defines->position,
                         "'defines' must be a coordinate of the last rotation's 'to' (" +
-                            joined(std::vector<std::string>(last->begin(), last->end())) +
-                            "), not " + shown(defines->text));
+                            joined(*last) + "), not " + shown(defines->text));
         } else {
           defined.add(*defines, problems_);
         }

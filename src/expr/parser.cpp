@@ -1,5 +1,6 @@
 #include "expr/parser.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -265,12 +266,23 @@ class Lexer {
   const Limits& limits_;
 };
 
-// Decimal digits of |q|'s numerator plus its denominator, an upper bound
-// accurate to one digit.
-std::size_t decimal_digits(const numeric& q) {
-  const auto bits = cln::integer_length(cln::the<cln::cl_I>(q.numer().to_cl_N())) +
-                    cln::integer_length(cln::the<cln::cl_I>(q.denom().to_cl_N()));
+// Decimal digits of the integer |n|: exact up to 62 bits, above that an
+// upper bound that is off by at most one (bits * log10(2), plus one).
+std::size_t integer_digits(const numeric& n) {
+  const numeric a = GiNaC::abs(n);
+  const auto bits = cln::integer_length(cln::the<cln::cl_I>(a.to_cl_N()));
+  if (bits <= 62) {
+    std::size_t digits = 1;
+    for (long v = a.to_long(); v >= 10; v /= 10) ++digits;
+    return digits;
+  }
   return static_cast<std::size_t>(static_cast<double>(bits) * 0.30103) + 1;
+}
+
+// Decimal digits of |q|'s numerator plus its denominator's (none for an
+// integer): q^k has at most k times as many, which bounds what GiNaC computes.
+std::size_t decimal_digits(const numeric& q) {
+  return integer_digits(q.numer()) + (q.is_integer() ? 0 : integer_digits(q.denom()));
 }
 
 // Digits of the numbers GiNaC will compute when it evaluates base^n: it
@@ -292,6 +304,113 @@ double digits_after_power(const ex& base, const numeric& n) {
   }
   return 0;
 }
+
+// Upper bounds on the decimal digits of the numbers in an operand that GiNaC
+// combines with other operands' numbers when it builds a sum or a product:
+// the operand itself, its operands and theirs (coefficients of a sum's terms,
+// a product's coefficient, the bases and exponents of its powers).
+struct CombinableDigits {
+  std::size_t numerator = 0;
+  std::size_t denominator = 0;  ///< 0 when all of them are integers
+};
+
+void widen(CombinableDigits& digits, const numeric& q) {
+  const auto length = [](const numeric& n) {
+    return static_cast<std::size_t>(
+               static_cast<double>(cln::integer_length(cln::the<cln::cl_I>(n.to_cl_N()))) *
+               0.30103) +
+           1;
+  };
+  digits.numerator = std::max(digits.numerator, length(q.numer()));
+  if (!q.is_integer()) digits.denominator = std::max(digits.denominator, length(q.denom()));
+}
+
+CombinableDigits combinable_digits(const ex& e) {
+  CombinableDigits digits;
+  const auto visit = [&](const ex& x) {
+    if (GiNaC::is_a<numeric>(x) && GiNaC::ex_to<numeric>(x).is_rational()) {
+      widen(digits, GiNaC::ex_to<numeric>(x));
+    }
+  };
+  visit(e);
+  if (GiNaC::is_a<GiNaC::function>(e)) return digits;  // its argument is not combined
+  for (std::size_t i = 0; i < e.nops(); ++i) {
+    const ex child = e.op(i);
+    visit(child);
+    if (GiNaC::is_a<GiNaC::function>(child)) continue;
+    for (std::size_t k = 0; k < child.nops(); ++k) visit(child.op(k));
+  }
+  return digits;
+}
+
+std::size_t decimal_digits_of(std::size_t n) { return std::to_string(n).size(); }
+
+// The operands of one sum or product. GiNaC rebuilds a sum or product from
+// scratch for each operator, so a chain of n distinct operands costs n^2:
+// after the first few operators (built one by one, as they always were), the
+// rest are gathered and built at once, in n log n. Also bounds the digits of
+// the numbers GiNaC will compute from them: a sum of fractions has a
+// denominator of at most the product of theirs.
+class Operands {
+ public:
+  /// Operators combined one by one before the rest are gathered: enough for
+  /// any hand-written expression, so their structure is as GiNaC builds it.
+  static constexpr std::size_t built_one_by_one = 64;
+
+  enum class Kind { sum, product };
+
+  Operands(Kind kind, ex first) : kind_(kind), result_(std::move(first)) { count(result_); }
+
+  /// Counts the numbers of the next operand into digits(), before append().
+  void count(const ex& operand) {
+    const CombinableDigits d = combinable_digits(operand);
+    max_numerator_ = std::max(max_numerator_, d.numerator);
+    numerator_sum_ += d.numerator;
+    denominator_sum_ += d.denominator;
+    ++count_;
+  }
+
+  /// Appends `operand` (already negated or inverted), written after `op`.
+  template <typename Guard>
+  void append(ex operand, const Token& op, Guard guarded) {
+    if (count_ <= built_one_by_one) {
+      result_ =
+          guarded(op, [&] { return kind_ == Kind::sum ? result_ + operand : result_ * operand; });
+      return;
+    }
+    if (gathered_.empty()) {
+      first_gathered_ = op;
+      gathered_.push_back(result_);
+    }
+    gathered_.push_back(std::move(operand));
+  }
+
+  template <typename Guard>
+  ex build(Guard guarded) {
+    if (gathered_.empty()) return result_;
+    return guarded(first_gathered_, [&] {
+      if (kind_ == Kind::sum) return ex(GiNaC::dynallocate<GiNaC::add>(gathered_));
+      return ex(GiNaC::dynallocate<GiNaC::mul>(gathered_));
+    });
+  }
+
+  /// At most the digits of any number GiNaC computes for this sum or product.
+  [[nodiscard]] std::size_t digits() const {
+    const std::size_t count_digits = decimal_digits_of(count_);
+    if (kind_ == Kind::sum) return max_numerator_ + 2 * denominator_sum_ + count_digits;
+    return numerator_sum_ + 2 * denominator_sum_ + count_digits;
+  }
+
+ private:
+  Kind kind_;
+  ex result_;
+  GiNaC::exvector gathered_;
+  Token first_gathered_;
+  std::size_t count_ = 0;
+  std::size_t max_numerator_ = 0;
+  std::size_t numerator_sum_ = 0;
+  std::size_t denominator_sum_ = 0;
+};
 
 class Parser {
  public:
@@ -319,6 +438,11 @@ class Parser {
  private:
   void advance() { current_ = lexer_.next(); }
 
+  // `guarded` as a function object, for Operands.
+  auto guard() const {
+    return [this](const Token& at, auto build) { return guarded(at, build); };
+  }
+
   void enter(std::size_t depth, const Token& at) const {
     if (depth > limits_.max_depth) {
       throw SourceError(at.position, "expression nested deeper than " +
@@ -329,32 +453,68 @@ class Parser {
 
   // sum := product (('+' | '-') product)*
   ex parse_sum(std::size_t depth) {
-    ex result = parse_product(depth);
+    Operands terms(Operands::Kind::sum, parse_product(depth));
     while (current_.kind == TokenKind::plus || current_.kind == TokenKind::minus) {
       const Token op = current_;
       advance();
-      const ex rhs = parse_product(depth);
-      result =
-          guarded(op, [&] { return op.kind == TokenKind::plus ? result + rhs : result - rhs; });
+      ex term = parse_product(depth);
+      if (op.kind == TokenKind::minus) term = guarded(op, [&] { return -term; });
+      terms.count(term);
+      check_number_digits(terms.digits(), op, "sum");
+      terms.append(std::move(term), op, guard());
     }
-    return result;
+    return terms.build(guard());
   }
 
   // product := unary (('*' | '/') unary)*
   ex parse_product(std::size_t depth) {
-    ex result = parse_unary(depth);
+    const Token first = current_;
+    Operands factors(Operands::Kind::product, parse_unary(depth));
+    bool several = false;
     while (current_.kind == TokenKind::star || current_.kind == TokenKind::slash) {
       const Token op = current_;
       advance();
-      const ex rhs = parse_unary(depth);
-      if (op.kind == TokenKind::star) {
-        result = guarded(op, [&] { return result * rhs; });
-      } else {
-        if (rhs.is_zero()) throw SourceError(op.position, "division by zero");
-        result = guarded(op, [&] { return result / rhs; });
+      ex factor = parse_unary(depth);
+      if (op.kind == TokenKind::slash) {
+        if (factor.is_zero()) throw SourceError(op.position, "division by zero");
+        factor = guarded(op, [&] { return GiNaC::pow(factor, -1); });
       }
+      factors.count(factor);
+      check_number_digits(factors.digits(), op, "product");
+      factors.append(std::move(factor), op, guard());
+      several = true;
     }
-    return result;
+    const ex product = factors.build(guard());
+    if (several) check_exponents(product, first, "the powers of this product combine to");
+    return product;
+  }
+
+  // Refuses an operand before GiNaC computes with it when the numbers of its
+  // sum or product could grow past the limit.
+  void check_number_digits(std::size_t digits, const Token& at, const char* what) const {
+    if (digits <= limits_.max_number_digits) return;
+    throw SourceError(at.position, std::string("this ") + what + " may make a number of " +
+                                       std::to_string(digits) + " digits, over the limit of " +
+                                       std::to_string(limits_.max_number_digits) +
+                                       " (raise it with --max-number-digits)");
+  }
+
+  // GiNaC merges powers of a common base, x^a * x^b = x^(a+b) and
+  // (x^a)^n = x^(a n): the limit on exponents holds for the merged ones too.
+  void check_exponents(const ex& e, const Token& at, const char* how) const {
+    const auto check = [&](const ex& factor) {
+      if (!GiNaC::is_a<GiNaC::power>(factor) || !GiNaC::is_a<numeric>(factor.op(1))) return;
+      const numeric& n = GiNaC::ex_to<numeric>(factor.op(1));
+      if (GiNaC::abs(n) <= numeric(limits_.max_exponent)) return;
+      throw SourceError(at.position, std::string(how) + " the exponent " + print_rational(n) +
+                                         ", larger than the limit of " +
+                                         std::to_string(limits_.max_exponent) +
+                                         " (raise it with --max-exponent)");
+    };
+    check(e);
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+      for (std::size_t i = 0; i < e.nops(); ++i) check(e.op(i));
+    }
   }
 
   // unary := ('+' | '-') unary | power
@@ -408,7 +568,9 @@ class Parser {
                                            " (raise it with --max-number-digits)");
       }
     }
-    return guarded(op, [&] { return GiNaC::pow(base, exponent); });
+    const ex power = guarded(op, [&] { return GiNaC::pow(base, exponent); });
+    check_exponents(power, op, "this power makes");
+    return power;
   }
 
   ex parse_primary(std::size_t depth) {
@@ -483,7 +645,7 @@ class Parser {
                           "unknown function '" + name + "' (functions: sin, cos, tan, sqrt)");
       }
       const Token open = current_;
-      enter(depth + 1, open);
+      enter(depth + 1, t);  // the call is the level: point at its name, as other errors do
       advance();
       const ex argument = parse_sum(depth + 1);
       expect_closing(open);
@@ -495,9 +657,14 @@ class Parser {
     }
     if (name == "deg") throw SourceError(t.position, "'deg' must follow a number, as in 90deg");
     if (auto symbol = symbols_.lookup(name)) return *symbol;
+    // A few names help; all of a hostile file's thousands would make each
+    // message as long as the file.
+    constexpr std::size_t max_names_shown = 20;
     std::string declared;
-    for (const auto& s : symbols_.symbols())
-      declared += (declared.empty() ? "" : ", ") + s.get_name();
+    const auto& known = symbols_.symbols();
+    for (std::size_t i = 0; i < known.size() && i <= max_names_shown; ++i) {
+      declared += (i == 0 ? "" : ", ") + (i == max_names_shown ? "…" : known[i].get_name());
+    }
     throw SourceError(t.position, "unknown symbol '" + name + "'" +
                                       (declared.empty() ? "" : " (declared: " + declared + ")"));
   }

@@ -18,11 +18,15 @@ using ReportFiles = std::map<std::string, std::string>;
 /// Deterministic: the same report gives the same bytes.
 [[nodiscard]] ReportFiles generate_report(const VerificationReport& report);
 
-/// Writes `files` into `directory` (created if missing): first every file
-/// into a temporary directory inside it, then each renamed into place, so a
-/// run that fails leaves the old report as it was. Report files that are no
-/// longer generated (an old figure) are removed. Throws std::runtime_error
-/// with a message naming the path on any I/O error.
+/// Writes `files` into `directory` (created if missing), and only inside it.
+/// First it checks that nothing is in the way (a directory of the report,
+/// figures/, that is a symbolic link or not a directory; a directory where a
+/// file goes) and then writes every file into a temporary directory inside
+/// `directory`, before anything is replaced; then each is renamed into place
+/// (replacing a symbolic link, never writing through it). A run that fails
+/// leaves the old report as it was and no temporary directory. Report files
+/// that are no longer generated (an old figure) are removed. Throws
+/// std::runtime_error with a message naming the path on any I/O error.
 void write_report(const ReportFiles& files, const std::string& directory);
 
 /// The files of `directory` that differ from `files`: "PATH (differs)",
