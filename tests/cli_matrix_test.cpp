@@ -607,6 +607,20 @@ std::string code_of(const Case& c, const std::string& format) {
   return r.out;
 }
 
+// Generated code printed nine values per point, row by row: each is the
+// symbolic entry at that point.
+void expect_values(const Case& c, const std::vector<std::vector<double>>& points,
+                   const std::vector<std::string>& values) {
+  ASSERT_EQ(values.size(), 9 * points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const auto expected = symbolic_values(c, points[p]);
+    for (std::size_t k = 0; k < 9; ++k) {
+      EXPECT_NEAR(std::stod(values[9 * p + k]), expected[k], 1e-13)
+          << c.function << " " << c.args[0] << " entry " << k;
+    }
+  }
+}
+
 TEST(MatrixCommand, GeneratedCAgreesWithTheSymbolicMatrixAtRandomPoints) {
   if (!std::filesystem::exists("/usr/bin/cc")) GTEST_SKIP() << "no C compiler";
   const std::filesystem::path dir = dc::test::make_temp_dir();
@@ -630,15 +644,7 @@ TEST(MatrixCommand, GeneratedCAgreesWithTheSymbolicMatrixAtRandomPoints) {
         "/usr/bin/cc", {"-std=c99", "-Wall", "-Werror", "-o", (dir / "code").string(),
                         (dir / "code.c").string(), "-lm"});
     ASSERT_EQ(cc.exit_code, 0) << cc.err << main.str();
-    const auto values = lines_of(dc::test::run_binary((dir / "code").string(), {}).out);
-    ASSERT_EQ(values.size(), 9 * points.size());
-    for (std::size_t p = 0; p < points.size(); ++p) {
-      const auto expected = symbolic_values(c, points[p]);
-      for (std::size_t k = 0; k < 9; ++k) {
-        EXPECT_NEAR(std::stod(values[9 * p + k]), expected[k], 1e-13)
-            << c.function << " " << c.args[0] << " entry " << k;
-      }
-    }
+    expect_values(c, points, lines_of(dc::test::run_binary((dir / "code").string(), {}).out));
   }
   std::filesystem::remove_all(dir);
 }
@@ -660,15 +666,7 @@ TEST(MatrixCommand, GeneratedPythonAgreesWithTheSymbolicMatrixAtRandomPoints) {
     }
     const auto run = dc::test::run_binary("/usr/bin/python3", {"-c", script.str()});
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    const auto values = lines_of(run.out);
-    ASSERT_EQ(values.size(), 9 * points.size());
-    for (std::size_t p = 0; p < points.size(); ++p) {
-      const auto expected = symbolic_values(c, points[p]);
-      for (std::size_t k = 0; k < 9; ++k) {
-        EXPECT_NEAR(std::stod(values[9 * p + k]), expected[k], 1e-13)
-            << c.function << " " << c.args[0] << " entry " << k;
-      }
-    }
+    expect_values(c, points, lines_of(run.out));
   }
 }
 

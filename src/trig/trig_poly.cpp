@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace dc::trig {
 namespace {
@@ -212,12 +213,13 @@ void TrigPoly::reserve(std::size_t terms) {
   if (buckets_for(terms) > index_.size()) rebuild_index(buckets_for(terms));
 }
 
-void TrigPoly::add_term(MonomialView monomial, const Surd& coefficient) {
+template <typename Coefficient>
+void TrigPoly::add_or_set(MonomialView monomial, Coefficient&& coefficient) {
   if (coefficient.is_zero()) return;
   const std::size_t k = find_or_append(monomial);
   Surd& c = coefficients_[k];
   if (c.is_zero()) {  // a new term, or one that had cancelled
-    c = coefficient;
+    c = std::forward<Coefficient>(coefficient);
     ++live_;
     return;
   }
@@ -228,20 +230,12 @@ void TrigPoly::add_term(MonomialView monomial, const Surd& coefficient) {
   }
 }
 
+void TrigPoly::add_term(MonomialView monomial, const Surd& coefficient) {
+  add_or_set(monomial, coefficient);
+}
+
 void TrigPoly::add_term(MonomialView monomial, Surd&& coefficient) {
-  if (coefficient.is_zero()) return;
-  const std::size_t k = find_or_append(monomial);
-  Surd& c = coefficients_[k];
-  if (c.is_zero()) {
-    c = std::move(coefficient);
-    ++live_;
-    return;
-  }
-  c += coefficient;
-  if (c.is_zero()) {
-    --live_;
-    note_cancelled();
-  }
+  add_or_set(monomial, std::move(coefficient));
 }
 
 TrigPoly& TrigPoly::operator+=(const TrigPoly& other) {

@@ -97,6 +97,10 @@ class TrigPoly {
   void reserve(std::size_t terms);
 
  private:
+  // Both add_term overloads: copies or moves `coefficient` in when the term is new.
+  template <typename Coefficient>
+  void add_or_set(MonomialView monomial, Coefficient&& coefficient);
+
   // Terms live in flat arrays (no allocation per term): term k has the
   // exponents exponents_[k*slots, (k+1)*slots) and coefficients_[k]. A term
   // that cancels keeps its place with a zero coefficient, so positions stay
