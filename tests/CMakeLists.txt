@@ -7,18 +7,26 @@ include(GoogleTest)
 add_executable(derivcheck_fault_injected support/fault_injected_main.cpp)
 target_link_libraries(derivcheck_fault_injected PRIVATE dc_cli dc_warnings)
 
+# Helpers every test program links, compiled once (they include GiNaC's
+# headers, which dominate compile time, most of all under the sanitizers).
+add_library(dc_test_support STATIC support/test_support.cpp support/derivation_mutants.cpp)
+target_include_directories(dc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dc_test_support PUBLIC dc_cli dc_kernel dc_derivation dc_report GTest::gtest
+                      PRIVATE dc_warnings)
+set(test_paths
+  DERIVCHECK_BINARY="$<TARGET_FILE:derivcheck>"
+  DERIVCHECK_FAULT_BINARY="$<TARGET_FILE:derivcheck_fault_injected>"
+  DERIVCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(dc_test_support PRIVATE ${test_paths})
+
 # One test program per module: tests/<layer>_<module>_test.cpp.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS test_sources)
   get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source} support/test_support.cpp support/derivation_mutants.cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE dc_cli dc_kernel dc_derivation dc_report nlohmann_json::nlohmann_json tinyxml2::tinyxml2
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE dc_test_support nlohmann_json::nlohmann_json tinyxml2::tinyxml2
                         GTest::gtest GTest::gmock GTest::gtest_main dc_warnings)
-  target_compile_definitions(${name} PRIVATE
-    DERIVCHECK_BINARY="$<TARGET_FILE:derivcheck>"
-    DERIVCHECK_FAULT_BINARY="$<TARGET_FILE:derivcheck_fault_injected>"
-    DERIVCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE ${test_paths})
   add_dependencies(${name} derivcheck derivcheck_fault_injected)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
