@@ -1,7 +1,8 @@
 // Every limit on untrusted input, at, just under and just over it: the
 // parser's (depth, literal digits, exponent, expression bytes, computed
 // digits), the loader's (file bytes, nesting, errors) and the proof work
-// budget, in process and through the command line. Over a limit is a
+// budget (per proof, per derivation file, and the optional time limit), in
+// process and through the command line. Over a limit is a
 // positioned error and exit 65, or UNPROVED with the reason for proof work;
 // never a signal, a hang or running out of memory.
 
@@ -15,9 +16,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "derivation/loader.hpp"
 #include "expr/parser.hpp"
+#include "kernel/check.hpp"
 #include "support/test_support.hpp"
 #include "trig/decide.hpp"
 
@@ -500,6 +503,113 @@ TEST(HardeningLimits, WorkBudgetInAFileIsUnprovedWithTheReason) {
   EXPECT_EQ(r.err, "");
   const RunResult proved = run_derivcheck({"verify", heavy});
   EXPECT_EQ(proved.exit_code, 0) << proved.out << proved.err;
+}
+
+// ------------------------------------------------------- proof work per file
+
+// The heavy step of the test above, as a file.
+std::string heavy_derivation() {
+  return with_first_result(
+      "sin(phi) + (cos(2*phi) + cos(omega))^60 - (2*cos(phi)^2 - 1 + cos(omega))^60");
+}
+
+std::uint64_t work_units_of(const std::string& file) {
+  const RunResult r = run_derivcheck({"verify", "--format", "json", file});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out).at("derivations").at(0).at("work_units").get<std::uint64_t>();
+}
+
+// What a file's proofs need in total is deterministic and reported in the
+// JSON; the total budget at it or over proves the file, one unit under it
+// leaves a claim UNPROVED saying that the file's total ran out.
+TEST(HardeningLimits, TotalWorkAtJustUnderAndOverWhatTheFileNeeds) {
+  const TempDir dir;
+  const std::string golden = dir.file("golden.toml", small_derivation());
+  const std::uint64_t needed = work_units_of(golden);
+  ASSERT_GT(needed, 1U);
+  EXPECT_EQ(work_units_of(golden), needed);
+  EXPECT_EQ(
+      run_derivcheck({"verify", "--max-total-work", std::to_string(needed + 1), golden}).exit_code,
+      0);
+  EXPECT_EQ(run_derivcheck({"verify", "--max-total-work", std::to_string(needed), golden}).exit_code,
+            0);
+  const std::string under = std::to_string(needed - 1);
+  const RunResult r = run_derivcheck({"verify", "--max-total-work", under, golden});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("UNPROVED"));
+  EXPECT_THAT(r.out, HasSubstr("total work budget of " + under +
+                               " units for this derivation file exceeded by"));
+  EXPECT_THAT(r.out, HasSubstr("(raise it with --max-total-work)"));
+  EXPECT_EQ(r.err, "");
+}
+
+// The total binds even when each proof is within --max-work: the heavy step
+// is UNPROVED, and the claims checked after the total ran out are not PROVED.
+TEST(HardeningLimits, TotalWorkBindsAcrossProofsEachWithinItsOwnBudget) {
+  const TempDir dir;
+  const std::string heavy = dir.file("heavy.toml", heavy_derivation());
+  const RunResult r =
+      run_derivcheck({"verify", "--format", "json", "--max-total-work", "200000", heavy});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  const auto& d = json.at("derivations").at(0);
+  EXPECT_LE(d.at("work_units").get<std::uint64_t>(), 200000U);
+  EXPECT_EQ(d.at("steps").at(0).at("verdict"), "UNPROVED");
+  EXPECT_THAT(r.out, HasSubstr("total work budget of 200000 units"));
+  EXPECT_EQ(json.at("verdict"), "UNPROVED");
+}
+
+// The total is per file: two files each within it both prove.
+TEST(HardeningLimits, TotalWorkIsCountedPerFile) {
+  const TempDir dir;
+  const std::string one = dir.file("one.toml", small_derivation());
+  const std::string two = dir.file("two.toml", small_derivation());
+  const std::string total = std::to_string(work_units_of(one));
+  const RunResult r = run_derivcheck({"verify", "--max-total-work", total, one, two});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+}
+
+TEST(HardeningLimits, TotalWorkInProcessStopsAtTheFirstProofOverIt) {
+  auto model = std::make_shared<derivation::Derivation>(
+      derivation::load_text(heavy_derivation(), "heavy.toml"));
+  kernel::CheckOptions options;
+  options.total_work_units = 1;
+  const kernel::CheckedDerivation checked = kernel::check(model, options);
+  EXPECT_LE(checked.work_spent(), 1U);
+  EXPECT_NE(checked.verdict(), kernel::Verdict::proved);
+  // The construction is the first proof work: it stops there, and no step
+  // is PROVED on top of it.
+  ASSERT_FALSE(checked.setup().empty());
+  EXPECT_EQ(checked.setup().front().verdict(), kernel::Verdict::unproved);
+  EXPECT_THAT(checked.setup().front().message(),
+              HasSubstr("total work budget of 1 units for this derivation file exceeded"));
+  for (const auto& step : checked.steps()) EXPECT_NE(step.verdict(), kernel::Verdict::proved);
+}
+
+// --time-limit: a wall-clock backstop, off by default. Far under what the
+// heavy step takes, it is UNPROVED saying so; 0 is no limit.
+TEST(HardeningLimits, TimeLimitPerFileIsUnprovedWithTheReason) {
+  const TempDir dir;
+  const std::string heavy = dir.file("heavy.toml", heavy_derivation());
+  const RunResult r = run_derivcheck({"verify", "--time-limit", "0.000001", heavy});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("UNPROVED"));
+  EXPECT_THAT(r.out, HasSubstr("time limit of 0.001 s for this derivation file reached"));
+  EXPECT_THAT(r.out, HasSubstr("(raise it with --time-limit"));
+  EXPECT_EQ(run_derivcheck({"verify", "--time-limit", "0", heavy}).exit_code, 0);
+  const RunResult negative = run_derivcheck({"verify", "--time-limit", "-1", heavy});
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_THAT(negative.err, HasSubstr("--time-limit"));
+}
+
+TEST(HardeningLimits, PerFileLimitsAreOfferedWhereFilesAreChecked) {
+  for (const char* command : {"verify", "report", "explain"}) {
+    const RunResult help = run_derivcheck({command, "--help"});
+    EXPECT_THAT(help.out, HasSubstr("--max-total-work")) << command;
+    EXPECT_THAT(help.out, HasSubstr("--time-limit")) << command;
+  }
+  const RunResult prove = run_derivcheck({"prove", "--max-total-work", "5", "x", "x"});
+  EXPECT_EQ(prove.exit_code, 2);
 }
 
 }  // namespace

@@ -166,6 +166,27 @@ TEST(KernelCheck, ARangeFailureGivesAPointInsideTheDomain) {
   }
 }
 
+// Regression: Context initialised its angle box before the string the box's
+// error is written to, so an empty domain was lost and the box taken as
+// valid. It must be an UNPROVED setup claim naming the angle.
+TEST(KernelCheck, AnEmptyDomainIsAnUnprovedSetupClaim) {
+  std::string text = test::read_source(spherical);
+  const std::string domain = "[angles.phi]\ntex = '\\phi'\ndomain = ['0deg', '90deg']";
+  const std::size_t at = text.find(domain);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, domain.size(), "[angles.phi]\ntex = '\\phi'\ndomain = ['90deg', '0deg']");
+  const CheckedDerivation d = check_text(text);
+  bool found = false;
+  for (const auto& c : d.setup()) {
+    if (c.what() != "domain of the angles") continue;
+    found = true;
+    EXPECT_EQ(c.verdict(), Verdict::unproved);
+    EXPECT_EQ(c.message(), "the domain of phi is empty");
+  }
+  EXPECT_TRUE(found);
+  EXPECT_NE(d.verdict(), Verdict::proved);
+}
+
 // The acceptance test: flip any one sign (+ to -, - to +) in any
 // expression of the paper's steps, and exactly the step holding it fails.
 TEST(KernelCheck, EverySignFlipInThePapersFileFailsItsStep) {

@@ -214,7 +214,8 @@ TEST(JsonWriter, KeysComeInTheContractsOrder) {
   keys.clear();
   for (const auto& [key, value] : j["derivations"][0].items()) keys.push_back(key);
   EXPECT_EQ(keys,
-            (std::vector<std::string>{"file", "title", "method", "verdict", "setup", "steps"}));
+            (std::vector<std::string>{"file", "title", "method", "verdict", "setup", "steps",
+                                      "work_units"}));
   keys.clear();
   for (const auto& [key, value] : j["derivations"][0]["steps"][0].items()) keys.push_back(key);
   EXPECT_EQ(keys, (std::vector<std::string>{"id", "equation", "target", "verdict", "result",

@@ -119,5 +119,27 @@ TEST_F(TrigNormalForm, BudgetStopsBlowUpsEarly) {
   EXPECT_NO_THROW((void)simplified("(sin(x) + cos(y))^40"));
 }
 
+// GiNaC keeps -(p - q)*r in one run and (q - p)*r in another (its operand
+// order changes between runs), so the work charged, and so whether a budget
+// runs out, must not depend on which. Built with hold() to get both shapes.
+TEST_F(TrigNormalForm, WorkChargedDoesNotDependOnWhereGiNaCPutsTheSign) {
+  const GiNaC::ex x = symbols.declare("x"), y = symbols.declare("y"), z = symbols.declare("z");
+  const GiNaC::ex p = GiNaC::sin(x) * GiNaC::cos(y) + GiNaC::pow(GiNaC::cos(z), 3);
+  const GiNaC::ex q = GiNaC::sin(2 * y) - GiNaC::cos(x);
+  const GiNaC::ex r = GiNaC::cos(x + z) + GiNaC::sin(y);
+  const auto work = [](const GiNaC::ex& e) {
+    Budget budget;
+    (void)normal_form(e, budget);
+    return budget.spent();
+  };
+  const GiNaC::ex negated_difference =
+      GiNaC::mul(GiNaC::exvector{GiNaC::add(p, -q), r, GiNaC::ex(-1)}).hold();
+  const GiNaC::ex other_difference = GiNaC::mul(GiNaC::add(q, -p), r).hold();
+  EXPECT_GT(work(other_difference), 0U);
+  EXPECT_EQ(work(negated_difference), work(other_difference));
+  // And a sum costs the same whichever term GiNaC puts first.
+  EXPECT_EQ(work(GiNaC::add(p * r, q).hold()), work(GiNaC::add(q, p * r).hold()));
+}
+
 }  // namespace
 }  // namespace dc::trig

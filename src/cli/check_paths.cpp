@@ -55,8 +55,7 @@ report::VerificationReport check_paths(std::vector<std::string> paths, const Lim
   if (paths.empty()) paths.emplace_back("derivations/");
   report::VerificationReport report;
   report.tool_version = DERIVCHECK_VERSION;
-  kernel::CheckOptions options;
-  options.work_units = limits.work_units;
+  const kernel::CheckOptions options = check_options(limits);
   for (const auto& [path, model] : load_all(paths, limits, report, err)) {
     report.files.push_back({path, kernel::check(model, options)});
   }

@@ -64,9 +64,7 @@ int run_explain(const ExplainOptions& o, Streams streams) {
                 << "method is " << derivation::to_string(model->method) << '\n';
     return exit_usage;
   }
-  kernel::CheckOptions options;
-  options.work_units = o.limits.work_units;
-  const kernel::CheckedDerivation checked = kernel::check(model, options);
+  const kernel::CheckedDerivation checked = kernel::check(model, check_options(o.limits));
   const auto index = report::find_step(checked, o.step);
   if (!index) {
     std::string steps;

@@ -568,7 +568,7 @@ void add_identify_command(CLI::App& app, Streams streams, Action& selected) {
       ->capture_default_str();
   sub->add_flag("--no-negated", settings->no_negated,
                 "Do not try the angles negated (tables that write -omega for omega)");
-  add_limit_options(*sub, settings->limits);
+  add_limit_options(*sub, settings->limits, LimitScope::single_proofs);
   sub->callback([&selected, settings, streams] {
     selected = [settings, streams] { return run_identify(*settings, streams); };
   });

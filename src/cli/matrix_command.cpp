@@ -986,7 +986,7 @@ void add_matrix_command(CLI::App& app, Streams streams, Action& selected) {
   sub->add_option("--points", settings->points, "Random points of the modular test")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  add_limit_options(*sub, settings->limits);
+  add_limit_options(*sub, settings->limits, LimitScope::single_proofs);
   sub->callback([&selected, settings, streams] {
     selected = [settings, streams] { return run_matrix(*settings, streams); };
   });

@@ -139,7 +139,7 @@ void add_prove_command(CLI::App& app, Streams streams, Action& selected) {
   sub->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
-  add_limit_options(*sub, options->limits);
+  add_limit_options(*sub, options->limits, LimitScope::single_proofs);
   sub->callback([options, streams, &selected] {
     selected = [options, streams] { return run_prove(*options, streams); };
   });

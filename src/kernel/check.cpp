@@ -17,27 +17,31 @@ namespace dc::kernel {
 
 CheckedDerivation check(std::shared_ptr<const derivation::Derivation> model,
                         const CheckOptions& options) {
-  const detail::Context context(*model, options);
-  switch (model->method) {
-    case derivation::Method::spherical: {
-      detail::SphericalChecker checker(context);
-      std::vector<ClaimResult> setup = checker.build();
-      std::vector<StepResult> steps;
-      std::array<std::array<std::optional<GiNaC::ex>, 3>, 3> matrix;
-      for (const auto& s : model->spherical_steps) {
-        steps.push_back(checker.check_step(s));
-        matrix[static_cast<std::size_t>(s.target.text[1] - '1')]
-              [static_cast<std::size_t>(s.target.text[2] - '1')] = s.result.value;
+  trig::WorkPool pool(options.total_work_units, options.time_limit);
+  const detail::Context context(*model, options, pool);
+  CheckedDerivation checked = [&] {
+    switch (model->method) {
+      case derivation::Method::spherical: {
+        detail::SphericalChecker checker(context);
+        std::vector<ClaimResult> setup = checker.build();
+        std::vector<StepResult> steps;
+        std::array<std::array<std::optional<GiNaC::ex>, 3>, 3> matrix;
+        for (const auto& s : model->spherical_steps) {
+          steps.push_back(checker.check_step(s));
+          matrix[static_cast<std::size_t>(s.target.text[1] - '1')]
+                [static_cast<std::size_t>(s.target.text[2] - '1')] = s.result.value;
+        }
+        return detail::ResultMaker::derivation(model, std::move(setup), std::move(steps), matrix);
       }
-      return detail::ResultMaker::derivation(std::move(model), std::move(setup), std::move(steps),
-                                             matrix);
+      case derivation::Method::matrix_product:
+        return detail::check_products(context, model);
+      case derivation::Method::substitution:
+        return detail::check_substitution(context, model);
     }
-    case derivation::Method::matrix_product:
-      return detail::check_products(context, std::move(model));
-    case derivation::Method::substitution:
-      return detail::check_substitution(context, std::move(model));
-  }
-  throw std::logic_error("unknown method");
+    throw std::logic_error("unknown method");
+  }();
+  detail::ResultMaker::set_work_spent(checked, pool.spent());
+  return checked;
 }
 
 std::string matrix_of(const derivation::Derivation& d) {
@@ -109,8 +113,10 @@ std::vector<Comparison> compare_methods(const std::vector<const CheckedDerivatio
     }
     it->second.push_back(d);
   }
+  trig::WorkPool pool(options.total_work_units, options.time_limit);
   trig::DecideOptions decide_options;
   decide_options.work_units = options.work_units;
+  decide_options.pool = &pool;
   const trig::IdentityDecider decider(decide_options);
   std::vector<Comparison> result;
   for (const auto& [matrix, members] : groups) compare_group(matrix, members, decider, result);

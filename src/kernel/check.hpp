@@ -2,7 +2,9 @@
 // The kernel: check(Derivation) -> CheckedDerivation. The only maker of
 // claim, step and derivation verdicts (DESIGN.md §3).
 
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +18,12 @@ namespace dc::kernel {
 struct CheckOptions {
   /// Work budget for each identity the kernel decides, and for the construction.
   std::uint64_t work_units = trig::Budget::default_units;
+  /// Work budget for all proofs of one derivation file together; once it is
+  /// spent, every claim left is UNPROVED with the reason (DESIGN.md §3).
+  std::uint64_t total_work_units = trig::WorkPool::default_units;
+  /// Wall-clock limit for one derivation file, off when not set (verdicts
+  /// under it depend on the machine).
+  std::optional<std::chrono::milliseconds> time_limit;
 };
 
 /// Checks every claim of every step of `model` against its construction and

@@ -2,6 +2,7 @@
 
 #include "trig/angles.hpp"
 #include "trig/outside_fragment.hpp"
+#include "trig/structural_hash.hpp"
 
 namespace dc::kernel::detail {
 namespace {
@@ -54,7 +55,10 @@ std::vector<GiNaC::ex> value_slips(const GiNaC::ex& value,
 std::vector<GiNaC::ex> sign_slips(const GiNaC::ex& sum) {
   std::vector<GiNaC::ex> slips;
   if (GiNaC::is_a<GiNaC::add>(sum)) {
-    for (std::size_t i = 0; i < sum.nops(); ++i) add_unique(slips, sum - 2 * sum.op(i), sum);
+    // In a stable order: the first that proves is the suggestion, and the
+    // work spent finding it counts toward the file's total.
+    for (const GiNaC::ex& term : trig::operands_in_stable_order(sum))
+      add_unique(slips, sum - 2 * term, sum);
   }
   add_unique(slips, -sum, sum);
   return slips;

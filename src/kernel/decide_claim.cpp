@@ -7,9 +7,11 @@
 namespace dc::kernel::detail {
 namespace {
 
-trig::DecideOptions decide_options(const CheckOptions& options, const AngleBox& box) {
+trig::DecideOptions decide_options(const CheckOptions& options, const AngleBox& box,
+                                   trig::WorkPool& pool) {
   trig::DecideOptions o;
   o.work_units = options.work_units;
+  o.pool = &pool;
   o.domain_degrees = box.degrees();
   return o;
 }
@@ -25,11 +27,13 @@ AngleBox box_or_empty(const derivation::Derivation& d, std::string& error) {
 
 }  // namespace
 
-Context::Context(const derivation::Derivation& d, const CheckOptions& options)
+Context::Context(const derivation::Derivation& d, const CheckOptions& options,
+                 trig::WorkPool& pool)
     : model_(d),
       options_(options),
+      pool_(pool),
       box_(box_or_empty(d, box_error_)),
-      decider_(decide_options(options, box_)) {}
+      decider_(decide_options(options, box_, pool)) {}
 
 trig::IdentityVerdict Context::decide(const GiNaC::ex& lhs, const GiNaC::ex& rhs) const {
   return decider_.decide(lhs, rhs);

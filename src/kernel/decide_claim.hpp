@@ -15,10 +15,15 @@ namespace dc::kernel::detail {
 
 class Context {
  public:
-  Context(const derivation::Derivation& d, const CheckOptions& options);
+  /// Every proof made through this context draws on `pool`, which must
+  /// outlive it.
+  Context(const derivation::Derivation& d, const CheckOptions& options, trig::WorkPool& pool);
 
   /// lhs = rhs for all angles, counterexamples searched in the domain first.
   [[nodiscard]] trig::IdentityVerdict decide(const GiNaC::ex& lhs, const GiNaC::ex& rhs) const;
+  /// A budget for one piece of proof work, drawn from the file's pool too.
+  [[nodiscard]] trig::Budget budget() const { return trig::Budget(options_.work_units, &pool_); }
+  [[nodiscard]] const trig::WorkPool& pool() const { return pool_; }
   [[nodiscard]] std::string show(const GiNaC::ex& e) const;
   /// An angle, with multiples of pi in degrees: "90deg - phi".
   [[nodiscard]] std::string show_angle(const GiNaC::ex& e) const;
@@ -31,8 +36,10 @@ class Context {
  private:
   const derivation::Derivation& model_;
   CheckOptions options_;
-  AngleBox box_;
+  trig::WorkPool& pool_;
+  // box_error_ before box_: box_'s initializer writes it.
   std::string box_error_;
+  AngleBox box_;
   trig::IdentityDecider decider_;
 };
 

@@ -26,7 +26,7 @@ ReferenceMatrix reference_matrix(const Context& context, std::vector<ClaimResult
     const auto axes = methods::parse_sequence(spec.sequence.text);
     const auto convention = spec.convention.text == "extrinsic" ? methods::Convention::extrinsic
                                                                 : methods::Convention::intrinsic;
-    trig::Budget budget(context.options().work_units);
+    trig::Budget budget = context.budget();
     r.matrix = methods::rotation_matrix(axes, angles, convention, budget);
   } catch (const std::exception& e) {
     r.missing = "the reference matrix (" + r.description + ") could not be computed: " + e.what();

@@ -36,6 +36,8 @@ class ResultMaker {
       std::vector<StepResult> steps,
       const std::array<std::array<std::optional<GiNaC::ex>, 3>, 3>& matrix);
 
+  static void set_work_spent(CheckedDerivation& d, std::uint64_t units) { d.work_spent_ = units; }
+
   static Comparison comparison(std::string entry, std::string matrix,
                                std::vector<std::pair<std::string, std::string>> values,
                                ClaimResult claim);

@@ -4,6 +4,7 @@
 // reporter can make a PROVED claim the kernel did not prove.
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -105,6 +106,8 @@ class [[nodiscard]] CheckedDerivation {
   [[nodiscard]] const std::array<std::array<std::optional<GiNaC::ex>, 3>, 3>& matrix() const {
     return matrix_;
   }
+  /// Work units its proofs drew from the file's total (--max-total-work).
+  [[nodiscard]] std::uint64_t work_spent() const { return work_spent_; }
 
  private:
   friend class detail::ResultMaker;
@@ -114,6 +117,7 @@ class [[nodiscard]] CheckedDerivation {
   std::vector<ClaimResult> setup_;
   std::vector<StepResult> steps_;
   std::array<std::array<std::optional<GiNaC::ex>, 3>, 3> matrix_;
+  std::uint64_t work_spent_ = 0;
 };
 
 /// The methods compared entry by entry: a_ij of every derivation stating it.

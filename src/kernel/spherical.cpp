@@ -38,7 +38,7 @@ std::string arc_label(const std::string& a, const std::string& b) { return a + b
 // e in the kernel's normal form, for messages; e itself if that fails.
 std::string SphericalChecker::simplified(const ex& e) const {
   try {
-    trig::Budget budget(context_.options().work_units);
+    trig::Budget budget = context_.budget();
     return context_.show(trig::simplify(e, budget));
   } catch (const std::exception&) {
     return context_.show(e);
@@ -50,7 +50,7 @@ SphericalChecker::SphericalChecker(const Context& context)
 
 std::vector<ClaimResult> SphericalChecker::build() {
   std::vector<ClaimResult> setup;
-  trig::Budget budget(context_.options().work_units);
+  trig::Budget budget = context_.budget();
   std::string failure;
   derivation::SourcePosition where{1, 1};
   try {
@@ -84,6 +84,8 @@ std::vector<ClaimResult> SphericalChecker::build() {
   return setup;
 }
 
+// Dot and triple products of built points are small (the points are built
+// within budget) and not under a catch, so they are not drawn from the pool.
 ex SphericalChecker::dot(const std::string& a, const std::string& b) const {
   trig::Budget budget(context_.options().work_units);
   return sphere::dot(construction_.point(a), construction_.point(b), budget);

@@ -118,7 +118,7 @@ std::optional<std::string> SphericalChecker::suggest_result(const SphericalStep&
   }
   // Otherwise what the instance simplifies to, in the kernel's normal form.
   try {
-    trig::Budget budget(context_.options().work_units);
+    trig::Budget budget = context_.budget();
     const ex normal = trig::simplify(s.instance.value, budget);
     if (context_.decide(s.instance.value, normal).proved()) return context_.show(normal);
   } catch (const std::exception&) {

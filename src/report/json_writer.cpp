@@ -70,7 +70,9 @@ Json derivation_json(const CheckedFile& f) {
               {"method", derivation::to_string(f.derivation.model().method)},
               {"verdict", trig::to_string(f.derivation.verdict())},
               {"setup", claims_json(f.derivation.setup())},
-              {"steps", steps}};
+              {"steps", steps},
+              // Deterministic; what --max-total-work must at least allow.
+              {"work_units", f.derivation.work_spent()}};
 }
 
 Json comparison_json(const kernel::Comparison& c) {

@@ -1,6 +1,7 @@
 # Trusted: exact coefficients, trig polynomials, the normal form, the
 # independent modular check, and the decider that alone makes verdicts.
 add_library(dc_trig STATIC
+  budget.cpp
   surd.cpp
   trig_poly.cpp
   angles.cpp

@@ -4,6 +4,7 @@
 // decide.hpp instead.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -12,6 +13,7 @@
 
 #include "trig/angles.hpp"
 #include "trig/budget.hpp"
+#include "trig/structural_hash.hpp"
 #include "trig/trig_poly.hpp"
 
 namespace dc::trig::detail {
@@ -27,8 +29,10 @@ class Converter {
   Converter(const AngleBasis& basis, Budget& budget) : basis_(basis), budget_(budget) {}
 
   /// The expression as numerator/denominator, each reduced. Throws
-  /// OutsideFragment or BudgetExceeded. Shared subexpressions are converted
-  /// once.
+  /// OutsideFragment or BudgetExceeded. Equal subexpressions are converted
+  /// once. The work charged depends only on the expression, not on the
+  /// order GiNaC keeps operands in (which changes from run to run), so a
+  /// budget is exceeded or not the same way on every run.
   [[nodiscard]] Fraction convert(const GiNaC::ex& e);
 
   /// Divisors met so far (tan's cosine, bases of negative powers).
@@ -42,15 +46,16 @@ class Converter {
   Fraction constant(const Surd& value) const;
   Fraction add(const Fraction& a, const Fraction& b);
   Fraction multiply(const Fraction& a, const Fraction& b);
+  [[nodiscard]] std::optional<bool> negative_sign(const Fraction& f) const;
   Fraction normalize(Fraction f) const;
   void note_divisor(const GiNaC::ex& divisor);
 
   const AngleBasis& basis_;
   Budget& budget_;
-  /// Keyed by node address. The entry holds the node itself: GiNaC builds
-  /// some operands as temporaries (add::op), and a freed temporary's address
-  /// can be reused by a different expression.
-  std::unordered_map<const GiNaC::basic*, std::pair<GiNaC::ex, Fraction>> memo_;
+  StructuralHasher hasher_;
+  /// Keyed by structural hash, each entry compared with is_equal: whether a
+  /// subexpression is met again must not depend on GiNaC sharing its node.
+  std::unordered_map<std::uint64_t, std::vector<std::pair<GiNaC::ex, Fraction>>> memo_;
   /// e^{i angle} by angle, so sin(k x) and cos(k x) expand (c + i s)^k once.
   std::map<std::string, ComplexTrigPoly> exp_i_memo_;
   std::vector<GiNaC::ex> side_conditions_;

@@ -39,7 +39,7 @@ std::vector<GiNaC::ex> sorted(std::vector<GiNaC::ex> conditions) {
 
 IdentityVerdict IdentityDecider::decide(const GiNaC::ex& lhs, const GiNaC::ex& rhs) const {
   IdentityVerdict v;
-  Budget budget(options_.work_units);
+  Budget budget(options_.work_units, options_.pool);
   AngleBasis basis;
   std::optional<detail::Fraction> left, right;
   std::optional<TrigPoly> difference;

@@ -15,6 +15,9 @@ namespace dc::trig {
 
 struct DecideOptions {
   std::uint64_t work_units = Budget::default_units;
+  /// When given, every decision also draws its work from this pool (the
+  /// total for one derivation file). Not owned; must outlive the decider.
+  WorkPool* pool = nullptr;
   /// Where to look first for a counterexample: symbol name -> open interval
   /// in degrees (e.g. 0 < phi < 90). Symbols not named range freely.
   std::map<std::string, std::pair<GiNaC::numeric, GiNaC::numeric>> domain_degrees;

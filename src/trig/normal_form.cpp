@@ -1,7 +1,9 @@
 #include "trig/normal_form.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <cln/rational_io.h>
 
@@ -69,7 +71,22 @@ Fraction Converter::add(const Fraction& a, const Fraction& b) {
   return normalize({std::move(n), trig::multiply(a.denominator, b.denominator, budget_)});
 }
 
+// +1 or -1, as a fraction: a sign, which costs nothing to apply.
+std::optional<bool> Converter::negative_sign(const Fraction& f) const {
+  if (!f.denominator.is_one() || !f.numerator.is_constant()) return std::nullopt;
+  if (f.numerator.is_one()) return false;
+  if ((-f.numerator).is_one()) return true;
+  return std::nullopt;
+}
+
 Fraction Converter::multiply(const Fraction& a, const Fraction& b) {
+  // A sign is free: GiNaC keeps -(p - q)*r in one run and (q - p)*r in
+  // another, and both must cost the same.
+  for (const auto& [sign, other] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+    if (const auto negative = negative_sign(*sign)) {
+      return *negative ? Fraction{-other->numerator, other->denominator} : *other;
+    }
+  }
   TrigPoly numerator = trig::multiply(a.numerator, b.numerator, budget_);
   if (a.denominator.is_one() && b.denominator.is_one()) {
     // Polynomials (nearly every product): the denominator stays 1, and the
@@ -88,12 +105,14 @@ void Converter::note_divisor(const ex& divisor) {
 }
 
 Fraction Converter::convert(const ex& e) {
-  const GiNaC::basic* key = &ex_to<GiNaC::basic>(e);
-  if (auto it = memo_.find(key); it != memo_.end()) return it->second.second;
+  auto& entries = memo_[hasher_.hash(e)];
+  for (const auto& [seen, fraction] : entries)
+    if (seen.is_equal(e)) return fraction;
   Fraction result = convert_node(e);
-  memo_.emplace(key, std::make_pair(e, result));
+  memo_[hasher_.hash(e)].emplace_back(e, result);
   return result;
 }
+
 
 Fraction Converter::convert_node(const ex& e) {
   if (is_a<GiNaC::numeric>(e)) {
@@ -108,9 +127,13 @@ Fraction Converter::convert_node(const ex& e) {
             TrigPoly::constant(basis_.ring(), Surd(1))};
   }
   if (is_a<GiNaC::add>(e)) {
-    Fraction sum = convert(e.op(0));
-    for (std::size_t i = 1; i < e.nops(); ++i) {
-      const Fraction term = convert(e.op(i));
+    const std::vector<ex> terms = operands_in_stable_order(e, hasher_);
+    Fraction sum = convert(terms[0]);
+    // Every term is charged, the first too, so the cost is the same
+    // whichever comes first.
+    budget_.charge(sum.numerator.size(), "a sum");
+    for (std::size_t i = 1; i < terms.size(); ++i) {
+      const Fraction term = convert(terms[i]);
       // Terms over the same denominator (all of them, for a polynomial) add
       // in place: copying the growing sum for each term would be quadratic.
       if (term.denominator == sum.denominator) {
@@ -123,8 +146,9 @@ Fraction Converter::convert_node(const ex& e) {
     return sum;
   }
   if (is_a<GiNaC::mul>(e)) {
-    Fraction product = convert(e.op(0));
-    for (std::size_t i = 1; i < e.nops(); ++i) product = multiply(product, convert(e.op(i)));
+    const std::vector<ex> factors = operands_in_stable_order(e, hasher_);
+    Fraction product = convert(factors[0]);
+    for (std::size_t i = 1; i < factors.size(); ++i) product = multiply(product, convert(factors[i]));
     return product;
   }
   if (is_a<GiNaC::power>(e)) return convert_power(e.op(0), e.op(1));
@@ -191,10 +215,8 @@ ComplexTrigPoly Converter::exp_i(const LinearAngle& angle, const ex& shown) {
     // numbers. Refuse early rather than after squaring our way there.
     const double magnitude = cln::double_approx(cln::abs(k));
     const double estimate = magnitude * magnitude / 4 * (1 + magnitude / 512);
-    if (estimate > static_cast<double>(budget_.limit() - budget_.spent())) {
-      throw BudgetExceeded("work budget of " + std::to_string(budget_.limit()) +
-                           " units exceeded by the multiple angle in " + show(shown) +
-                           " (raise it with --max-work)");
+    if (estimate > static_cast<double>(budget_.remaining())) {
+      budget_.refuse(("the multiple angle in " + show(shown)).c_str());
     }
     TrigPoly sin_part = TrigPoly::sin_of(ring, slot);
     if (cln::minusp(k)) sin_part = -sin_part;

@@ -20,42 +20,60 @@ std::uint64_t hash_text(const std::string& s) {
   return h;
 }
 
-class Hasher {
- public:
-  std::uint64_t hash(const GiNaC::ex& e) {
-    const GiNaC::basic* key = &GiNaC::ex_to<GiNaC::basic>(e);
-    if (auto it = memo_.find(key); it != memo_.end()) return it->second.second;
-    std::uint64_t h = hash_text(GiNaC::ex_to<GiNaC::basic>(e).class_name());
-    if (GiNaC::is_a<GiNaC::symbol>(e)) {
-      h = mix(h, hash_text(GiNaC::ex_to<GiNaC::symbol>(e).get_name()));
-    } else if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) {
-      std::ostringstream s;
-      s << e;
-      h = mix(h, hash_text(s.str()));
-    } else {
-      if (GiNaC::is_a<GiNaC::function>(e)) {
-        h = mix(h, hash_text(GiNaC::ex_to<GiNaC::function>(e).get_name()));
-      }
-      std::vector<std::uint64_t> children;
-      for (std::size_t i = 0; i < e.nops(); ++i) children.push_back(hash(e.op(i)));
-      // Sums and products are commutative; GiNaC's operand order is not stable.
-      if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-        std::sort(children.begin(), children.end());
-      }
-      for (std::uint64_t c : children) h = mix(h, c);
-    }
-    memo_.emplace(key, std::make_pair(e, h));
-    return h;
-  }
-
- private:
-  // Holds each node so that a temporary's address is not reused (see
-  // Converter::memo_).
-  std::unordered_map<const GiNaC::basic*, std::pair<GiNaC::ex, std::uint64_t>> memo_;
-};
-
 }  // namespace
 
-std::uint64_t structural_hash(const GiNaC::ex& e) { return Hasher().hash(e); }
+std::uint64_t StructuralHasher::hash(const GiNaC::ex& e) {
+  const GiNaC::basic* key = &GiNaC::ex_to<GiNaC::basic>(e);
+  if (auto it = memo_.find(key); it != memo_.end()) return it->second.second;
+  std::uint64_t h = hash_text(GiNaC::ex_to<GiNaC::basic>(e).class_name());
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    h = mix(h, hash_text(GiNaC::ex_to<GiNaC::symbol>(e).get_name()));
+  } else if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) {
+    std::ostringstream s;
+    s << e;
+    h = mix(h, hash_text(s.str()));
+  } else {
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+      h = mix(h, hash_text(GiNaC::ex_to<GiNaC::function>(e).get_name()));
+    }
+    std::vector<std::uint64_t> children;
+    for (std::size_t i = 0; i < e.nops(); ++i) children.push_back(hash(e.op(i)));
+    // Sums and products are commutative; GiNaC's operand order is not stable.
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+      std::sort(children.begin(), children.end());
+    }
+    for (std::uint64_t c : children) h = mix(h, c);
+  }
+  memo_.emplace(key, std::make_pair(e, h));
+  return h;
+}
+
+std::uint64_t StructuralHasher::hash_without_numeric_factor(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return 0;
+  if (!GiNaC::is_a<GiNaC::mul>(e)) return hash(e);
+  std::vector<std::uint64_t> factors;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (!GiNaC::is_a<GiNaC::numeric>(e.op(i))) factors.push_back(hash(e.op(i)));
+  if (factors.size() == 1) return factors.front();
+  std::sort(factors.begin(), factors.end());
+  std::uint64_t h = hash_text("mul");
+  for (std::uint64_t f : factors) h = mix(h, f);
+  return h;
+}
+
+std::uint64_t structural_hash(const GiNaC::ex& e) { return StructuralHasher().hash(e); }
+
+std::vector<GiNaC::ex> operands_in_stable_order(const GiNaC::ex& e, StructuralHasher& hasher) {
+  std::vector<std::pair<std::uint64_t, GiNaC::ex>> keyed;
+  keyed.reserve(e.nops());
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    keyed.emplace_back(hasher.hash_without_numeric_factor(e.op(i)), e.op(i));
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<GiNaC::ex> operands;
+  operands.reserve(keyed.size());
+  for (auto& [hash, operand] : keyed) operands.push_back(std::move(operand));
+  return operands;
+}
 
 }  // namespace dc::trig::detail
