@@ -612,5 +612,48 @@ TEST(HardeningLimits, PerFileLimitsAreOfferedWhereFilesAreChecked) {
   EXPECT_EQ(prove.exit_code, 2);
 }
 
+// ------------------------------------------------------------------ expansion
+
+// A power of a sum where the kernel, its suggestions, its messages or the
+// report would call GiNaC's expand(): (5 terms)^3000 has about 3.4 * 10^12
+// terms, on which GiNaC throws std::bad_alloc (exit 70 before) or runs for
+// hours. Each file must get its verdict, exit 1, quickly.
+const std::string huge_power = "(sin(phi) + cos(phi) + sin(omega) + cos(omega) + sin(kappa))^3000";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(HardeningLimits, ExpansionOfAPowerOfASumIsBoundedEverywhere) {
+  const TempDir dir;
+  const std::string spherical_result = dir.file("result.toml", with_first_result(huge_power));
+  const std::string spherical_side = dir.file(
+      "side.toml", replaced(small_derivation(), "value = '90deg - phi'", "value = '" + huge_power + "'"));
+  const std::string substitution = dir.file(
+      "substitution.toml",
+      replaced(read_text(source_path("derivations/harris-1962-substitution.toml")),
+               "expanded = 'sin(phi)*xs + (-cos(phi)*sin(omega))*ys + cos(phi)*cos(omega)*zs'",
+               "expanded = '" + huge_power + "'"));
+  const std::string products = dir.file(
+      "products.toml",
+      replaced(read_text(source_path("derivations/harris-1962-matrix-product.toml")),
+               "instance = 'cos(phi)*1 + 0*0 + (-sin(phi))*0'", "instance = '" + huge_power + "'"));
+  for (const std::string& file : {spherical_result, spherical_side, substitution, products}) {
+    const RunResult r = run_derivcheck({"verify", file});
+    EXPECT_EQ(r.exit_code, 1) << file << "\n" << r.out << r.err;
+    EXPECT_THAT(r.out, ::testing::AnyOf(HasSubstr("REFUTED"), HasSubstr("UNPROVED"))) << file;
+    EXPECT_EQ(r.err, "") << file;
+  }
+  const RunResult sub = run_derivcheck({"verify", substitution});
+  EXPECT_THAT(sub.out, HasSubstr("too large to expand (over 20000 terms)"));
+  const RunResult report =
+      run_derivcheck({"report", "--no-pdf", "--out", dir.path() + "/report", spherical_result});
+  EXPECT_EQ(report.exit_code, 1) << report.out << report.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() + "/report/README.md"));
+}
+
 }  // namespace
 }  // namespace dc::test

@@ -1,5 +1,6 @@
 # Trusted: our parser (text -> GiNaC), the deterministic printer, limits.
 add_library(dc_expr STATIC
+  bounded_expand.cpp
   parser.cpp
   printer.cpp
   source_position.cpp

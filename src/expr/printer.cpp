@@ -9,6 +9,8 @@
 #include <tuple>
 #include <vector>
 
+#include "expr/bounded_expand.hpp"
+
 namespace dc::expr {
 namespace {
 
@@ -18,6 +20,17 @@ using GiNaC::is_a;
 using GiNaC::numeric;
 
 constexpr const char* c_pi = "3.14159265358979323846";
+
+// -(a - b) as b - a: expanded, as GiNaC would, when that is small; else
+// term by term, so that printing a power of a sum cannot expand it.
+ex negated(const ex& e) {
+  if (auto expanded = bounded_expand(-e)) return *expanded;
+  if (!is_a<GiNaC::add>(e)) return -e;
+  GiNaC::exvector terms;
+  terms.reserve(e.nops());
+  for (std::size_t i = 0; i < e.nops(); ++i) terms.push_back(-e.op(i));
+  return GiNaC::add(terms);
+}
 
 // Binding strength of what a printed string is, to decide parentheses.
 enum class Precedence { sum = 1, product = 2, power = 3, atom = 4 };
@@ -168,7 +181,7 @@ class Printer {
     if (name != "sin" && name != "cos" && name != "tan") {
       throw std::invalid_argument("cannot print function '" + name + "'");
     }
-    const Printed argument = print(negate ? ex((-e.op(0)).expand()) : e.op(0), true);
+    const Printed argument = print(negate ? negated(e.op(0)) : e.op(0), true);
     switch (options_.syntax) {
       case Syntax::latex:
         if (is_a<GiNaC::symbol>(e.op(0)))
@@ -272,7 +285,7 @@ class Printer {
         continue;
       const bool odd = ex_to<numeric>(factor.exponent).is_odd();
       if (is_a<GiNaC::add>(factor.base) && negative_form(factor.base)) {
-        factor.base = (-factor.base).expand();
+        factor.base = negated(factor.base);
         if (odd) coefficient = -coefficient;
       } else if (is_a<GiNaC::function>(factor.base) && negative_form(factor.base.op(0))) {
         factor.negate = true;
@@ -391,7 +404,7 @@ class Printer {
       });
       if (sums == 1) {
         for (auto& p : f.numerator) {
-          if (is_a<GiNaC::add>(p.base) && p.exponent.is_equal(ex(1))) p.base = (-p.base).expand();
+          if (is_a<GiNaC::add>(p.base) && p.exponent.is_equal(ex(1))) p.base = negated(p.base);
         }
         f.coefficient = -f.coefficient;
       }

@@ -1,5 +1,6 @@
 #include "kernel/corrections.hpp"
 
+#include "expr/bounded_expand.hpp"
 #include "trig/angles.hpp"
 #include "trig/outside_fragment.hpp"
 #include "trig/structural_hash.hpp"
@@ -8,11 +9,13 @@ namespace dc::kernel::detail {
 namespace {
 
 void add_unique(std::vector<GiNaC::ex>& list, const GiNaC::ex& candidate, const GiNaC::ex& value) {
-  const GiNaC::ex c = candidate.expand();
-  if (c.is_equal(value.expand())) return;
+  // Too large to expand (a power of a sum, say): no suggestion from it.
+  const auto c = expr::bounded_expand(candidate);
+  const auto v = expr::bounded_expand(value);
+  if (!c || !v || c->is_equal(*v)) return;
   for (const auto& known : list)
-    if (known.is_equal(c)) return;
-  list.push_back(c);
+    if (known.is_equal(*c)) return;
+  list.push_back(*c);
 }
 
 }  // namespace
@@ -25,7 +28,7 @@ std::vector<GiNaC::ex> value_slips(const GiNaC::ex& value,
   try {
     const trig::LinearAngle l = trig::linear_angle(value);
     constant = GiNaC::Pi * GiNaC::numeric(cln::cl_N(l.pi_multiple));
-    varying = (value - constant).expand();
+    varying = expr::expand_or_keep(value - constant);
   } catch (const trig::OutsideFragment&) {
     // Not linear: only the whole-value slips below.
   }
@@ -46,7 +49,7 @@ std::vector<GiNaC::ex> value_slips(const GiNaC::ex& value,
       if (from.is_equal(to)) continue;
       const GiNaC::ex swapped = value.subs(GiNaC::exmap{{from, to}});
       add_unique(slips, swapped, value);
-      add_unique(slips, constant - (swapped - constant).expand(), value);
+      add_unique(slips, constant - expr::expand_or_keep(swapped - constant), value);
     }
   }
   return slips;

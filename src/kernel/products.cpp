@@ -6,6 +6,7 @@
 
 #include <map>
 
+#include "expr/bounded_expand.hpp"
 #include "kernel/reference.hpp"
 #include "kernel/result_maker.hpp"
 #include "methods/rotation.hpp"
@@ -96,16 +97,16 @@ CheckedDerivation check_products(const Context& context,
         if (expected->is_equal(s.instance.value)) {
           claims.push_back(
               ResultMaker::claim(what, ClaimKind::instance, s.instance.position, Verdict::proved,
-                                 "it is " + context.show(expected->expand()) + " as written"));
+                                 "it is " + context.show(expr::expand_or_keep(*expected)) + " as written"));
         } else {
           const trig::IdentityVerdict v = context.decide(s.instance.value, *expected);
           ClaimResult c =
               ResultMaker::claim(what, ClaimKind::instance, s.instance.position,
                                  v.proved() ? Verdict::unproved : Verdict::refuted,
-                                 "row times column gives " + context.show(expected->expand()) +
+                                 "row times column gives " + context.show(expr::expand_or_keep(*expected)) +
                                      (v.proved() ? ", equal in value but not as written" : ""),
                                  v.proved() ? std::nullopt : v.counterexample());
-          ResultMaker::set_suggestion(c, context.show(expected->expand()));
+          ResultMaker::set_suggestion(c, context.show(expr::expand_or_keep(*expected)));
           claims.push_back(std::move(c));
         }
       }

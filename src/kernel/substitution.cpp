@@ -4,6 +4,10 @@
 
 #include "kernel/substitution.hpp"
 
+#include <optional>
+#include <string>
+
+#include "expr/bounded_expand.hpp"
 #include "kernel/reference.hpp"
 #include "kernel/result_maker.hpp"
 #include "methods/rotation.hpp"
@@ -38,9 +42,9 @@ CheckedDerivation check_substitution(const Context& context,
           name.text + " = " + context.show(value.value) + " is the rotation of axes about " +
               std::string(1, r.axis) + " by " + context.show(r.angle.value),
           ClaimKind::setup, value.position, context.decide(value.value, expected),
-          "plane analytic geometry gives " + name.text + " = " + context.show(expected.expand()));
+          "plane analytic geometry gives " + name.text + " = " + context.show(expr::expand_or_keep(expected)));
       if (claim.verdict() != Verdict::proved) {
-        ResultMaker::set_suggestion(claim, context.show(expected.expand()));
+        ResultMaker::set_suggestion(claim, context.show(expr::expand_or_keep(expected)));
       }
       setup.push_back(std::move(claim));
     }
@@ -63,13 +67,26 @@ CheckedDerivation check_substitution(const Context& context,
         "substituting the plane rotations into " + s.defines.text + " gives the expanded form",
         ClaimKind::simplification, s.expanded.position,
         context.decide(substituted, s.expanded.value),
-        "substitution gives " + context.show(substituted.expand())));
+        "substitution gives " + context.show(expr::expand_or_keep(substituted))));
 
     std::size_t row = 0;
     for (std::size_t i = 0; i < 3; ++i)
       if (last[i].text == s.defines.text) row = i;
     // The coefficients of the original coordinates are a_row1, a_row2, a_row3.
-    const ex expanded = s.expanded.value.expand();
+    const std::optional<ex> bounded = expr::bounded_expand(s.expanded.value);
+    if (!bounded) {
+      const std::string why = "the expanded form is too large to expand (over " +
+                              std::to_string(static_cast<long>(expr::max_expanded_terms)) +
+                              " terms), so its coefficients cannot be read";
+      claims.push_back(ResultMaker::claim("the expanded form is linear in the coordinates",
+                                          ClaimKind::structure, s.expanded.position,
+                                          Verdict::unproved, why));
+      steps.push_back(ResultMaker::step(s.id.text, s.equation, s.defines.text,
+                                        context.show(s.expanded.value), s.position,
+                                        std::move(claims)));
+      continue;
+    }
+    const ex& expanded = *bounded;
     ex linear = 0;
     std::array<ex, 3> coefficients;
     for (std::size_t j = 0; j < 3; ++j) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "expr/bounded_expand.hpp"
 #include "expr/printer.hpp"
 #include "trig/angles.hpp"
 #include "trig/budget.hpp"
@@ -50,7 +51,7 @@ Simplification simplify_instance(const GiNaC::ex& instance) {
     substitution[rewrite.from] = rewrite.to;
     s.rewrites.push_back(std::move(rewrite));
   }
-  s.rewritten = instance.subs(substitution).expand();
+  s.rewritten = expr::expand_or_keep(instance.subs(substitution));
   return s;
 }
 
