@@ -8,6 +8,7 @@ add_library(dc_cli STATIC
   verify_command.cpp
   check_paths.cpp
   report_command.cpp
+  pdf_build.cpp
   explain_command.cpp
   identify_command.cpp)
 target_link_libraries(dc_cli

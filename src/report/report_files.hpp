@@ -1,7 +1,7 @@
 #pragma once
-// The files of the report directory (README.md, derivation.tex and the SVG
-// figures), generated in memory, written all-or-nothing, and compared with
-// what is on disk for `report --check`.
+// The files of the report directory (README.md, derivation.tex, the SVG
+// figures and a built derivation.pdf), generated in memory, written
+// all-or-nothing, and compared with what is on disk for `report --check`.
 
 #include <map>
 #include <string>
@@ -19,14 +19,18 @@ using ReportFiles = std::map<std::string, std::string>;
 [[nodiscard]] ReportFiles generate_report(const VerificationReport& report);
 
 /// Writes `files` into `directory` (created if missing), and only inside it.
-/// First it checks that nothing is in the way (a directory of the report,
+/// The directory is opened once and everything below it is reached through
+/// directory descriptors (openat, O_NOFOLLOW), never by path again, so a
+/// symbolic link swapped in after the checks cannot redirect a write. First
+/// it checks that nothing is in the way (a directory of the report,
 /// figures/, that is a symbolic link or not a directory; a directory where a
-/// file goes) and then writes every file into a temporary directory inside
-/// `directory`, before anything is replaced; then each is renamed into place
-/// (replacing a symbolic link, never writing through it). A run that fails
-/// leaves the old report as it was and no temporary directory. Report files
-/// that are no longer generated (an old figure) are removed. Throws
-/// std::runtime_error with a message naming the path on any I/O error.
+/// file goes); then writes every file as a new file into a staging directory
+/// inside `directory` with an unpredictable name, before anything is
+/// replaced; then renames each into place (replacing a file or a symbolic
+/// link whole, never writing through it). A run that fails leaves the old
+/// report as it was and no staging directory. Old figures (figures/fig-*)
+/// that are no longer generated are removed. Throws std::runtime_error with
+/// a message naming the path on any I/O error.
 void write_report(const ReportFiles& files, const std::string& directory);
 
 /// The files of `directory` that differ from `files`: "PATH (differs)",

@@ -1,0 +1,133 @@
+#include "cli/pdf_build.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <exception>
+#include <fcntl.h>
+#include <filesystem>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+#include "report/directory_fd.hpp"
+
+namespace dc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::string dirs = path;
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = dirs.find(':', start);
+    const std::string dir = dirs.substr(start, end == std::string::npos ? end : end - start);
+    if (!dir.empty() && fs::exists(fs::path(dir) / program)) return true;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return false;
+}
+
+// Runs `argv` (found on PATH) with `directory` as its working directory and
+// stdin, stdout and stderr on /dev/null. No shell: each argument reaches the
+// program as it is, whatever quotes or `$(...)` a path has. Returns the exit
+// status, or -1 when the program could not be started or was killed.
+int run_quietly(std::vector<std::string> argv, const report::Fd& directory) {
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    // In the child only plain system calls until exec: nothing that allocates.
+    const int null = ::open("/dev/null", O_RDWR);
+    if (null < 0 || ::fchdir(directory.get()) != 0 || ::dup2(null, 0) < 0 ||
+        ::dup2(null, 1) < 0 || ::dup2(null, 2) < 0) {
+      ::_exit(127);
+    }
+    if (null > 2) ::close(null);
+    ::execvp(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A new directory under the temporary directory (TMPDIR), with a name that
+// nobody can predict or make first (unlike /tmp/derivcheck-pdf-PID, which
+// another user of a shared /tmp could plant as a link), removed with all in
+// it however the PDF build ends.
+class ScratchDirectory {
+ public:
+  ScratchDirectory()
+      : parent_path_(fs::temp_directory_path().string()),
+        parent_(report::open_directory(parent_path_)),
+        fd_(report::make_unique_directory_at(parent_.get(), "derivcheck-pdf-", name_,
+                                             parent_path_)) {}
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  ~ScratchDirectory() { report::remove_tree_at(parent_.get(), name_); }
+
+  [[nodiscard]] const report::Fd& fd() const { return fd_; }
+  [[nodiscard]] std::string path() const { return parent_path_ + "/" + name_; }
+
+ private:
+  std::string parent_path_;
+  report::Fd parent_;
+  std::string name_;
+  report::Fd fd_;
+};
+
+}  // namespace
+
+Pdf build_pdf(const report::ReportFiles& files, const std::string& out) {
+  const std::string failed =
+      "note: latexmk failed; no PDF (the LaTeX source is " + out + "/derivation.tex)\n";
+  try {
+    for (const char* program : {"latexmk", "rsvg-convert"}) {
+      if (!on_path(program)) {
+        return {std::nullopt, std::string("note: ") + program +
+                                  " not found, so no PDF was built (install latexmk, "
+                                  "texlive-latex-recommended and librsvg2-bin to build it)\n"};
+      }
+    }
+    const ScratchDirectory scratch;
+    const auto tex = files.find("derivation.tex");
+    if (tex == files.end()) return {std::nullopt, failed};
+    report::write_new_file_at(scratch.fd().get(), "derivation.tex", tex->second,
+                              scratch.path() + "/derivation.tex");
+    const std::string figures_shown = scratch.path() + "/figures";
+    const report::Fd figures =
+        report::make_subdirectory_at(scratch.fd().get(), "figures", figures_shown);
+    for (const auto& [relative, content] : files) {
+      const std::string prefix = "figures/";
+      if (relative.rfind(prefix, 0) != 0 || !relative.ends_with(".svg")) continue;
+      const std::string name = relative.substr(prefix.size());
+      if (name.find('/') != std::string::npos) continue;
+      report::write_new_file_at(figures.get(), name, content, figures_shown + "/" + name);
+      const std::string pdf = prefix + name.substr(0, name.size() - 4) + ".pdf";
+      // A figure that does not convert is a box with its name in the PDF.
+      run_quietly({"rsvg-convert", "-f", "pdf", "-o", pdf, relative}, scratch.fd());
+    }
+    const int rc =
+        run_quietly({"latexmk", "-pdf", "-interaction=nonstopmode", "derivation.tex"}, scratch.fd());
+    if (rc != 0 || report::entry_kind_at(scratch.fd().get(), "derivation.pdf",
+                                         scratch.path() + "/derivation.pdf") !=
+                       report::EntryKind::regular) {
+      return {std::nullopt, failed};
+    }
+    return {report::read_file_at(scratch.fd().get(), "derivation.pdf",
+                                 scratch.path() + "/derivation.pdf"),
+            "wrote " + (fs::path(out) / "derivation.pdf").string() + "\n"};
+  } catch (const std::exception& e) {
+    return {std::nullopt, std::string("note: no PDF was built (") + e.what() + ")\n"};
+  }
+}
+
+}  // namespace dc::cli
