@@ -586,6 +586,25 @@ TEST(HardeningLimits, TotalWorkInProcessStopsAtTheFirstProofOverIt) {
   for (const auto& step : checked.steps()) EXPECT_NE(step.verdict(), kernel::Verdict::proved);
 }
 
+// The comparison of the methods across files has its own total, named so.
+TEST(HardeningLimits, TotalWorkOfTheComparisonIsNamedAsSuch) {
+  std::vector<kernel::CheckedDerivation> checked;
+  for (const char* file : {"derivations/harris-1962-matrix-product.toml",
+                           "derivations/harris-1962-substitution.toml"}) {
+    checked.push_back(kernel::check(std::make_shared<derivation::Derivation>(
+        derivation::load_file(source_path(file)))));
+  }
+  kernel::CheckOptions options;
+  options.total_work_units = 1;
+  const auto comparisons = kernel::compare_methods({&checked[0], &checked[1]}, options);
+  ASSERT_FALSE(comparisons.empty());
+  for (const auto& c : comparisons) {
+    EXPECT_EQ(c.claim().verdict(), kernel::Verdict::unproved) << c.entry();
+    EXPECT_THAT(c.claim().message(),
+                HasSubstr("total work budget of 1 units for the comparison of the methods"));
+  }
+}
+
 // --time-limit: a wall-clock backstop, off by default. Far under what the
 // heavy step takes, it is UNPROVED saying so; 0 is no limit.
 TEST(HardeningLimits, TimeLimitPerFileIsUnprovedWithTheReason) {

@@ -29,8 +29,10 @@ class WorkPool {
   /// the paper's derivation needs under 2,000 (verify --format json says).
   static constexpr std::uint64_t default_units = 300'000'000;
 
+  /// `scope` names what the pool is for, in messages: "this derivation file".
   explicit WorkPool(std::uint64_t units = default_units,
-                    std::optional<std::chrono::milliseconds> time_limit = std::nullopt);
+                    std::optional<std::chrono::milliseconds> time_limit = std::nullopt,
+                    std::string scope = "this derivation file");
 
   /// Reserves `units`; throws BudgetExceeded (and spends nothing) when they
   /// are not left or the time limit has passed.
@@ -46,6 +48,7 @@ class WorkPool {
   std::uint64_t spent_ = 0;
   std::optional<std::chrono::milliseconds> time_limit_;
   std::chrono::steady_clock::time_point deadline_;
+  std::string scope_;
 };
 
 class Budget {
