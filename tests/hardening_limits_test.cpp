@@ -52,17 +52,6 @@ std::string error_of(const std::string& text, const expr::Limits& limits = {}) {
 std::string nested_parentheses(std::size_t n) { return repeat("(", n) + "x" + repeat(")", n); }
 std::string nested_sines(std::size_t n) { return repeat("sin(", n) + "x" + repeat(")", n); }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
 // The golden test's two-step derivation. Its first result is 'sin(phi)';
 // the expression starts at column 11, after the quote.
 std::string small_derivation() {
@@ -85,22 +74,6 @@ std::string with_first_result(const std::string& expression) {
   text.replace(text.find(first_result), first_result.size(), "result = '" + expression + "'");
   return text;
 }
-
-class TempDir {
- public:
-  TempDir() : path_(make_temp_dir()) {}
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  [[nodiscard]] std::string file(const std::string& name, const std::string& text) const {
-    write_text(path_ + "/" + name, text);
-    return path_ + "/" + name;
-  }
-  [[nodiscard]] const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 // ------------------------------------------------------------------ depth
 

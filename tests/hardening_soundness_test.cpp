@@ -315,13 +315,6 @@ TEST(HardeningSoundness, EquivalentMutationsAreRecognized) {
 
 // ------------------------------------------------------------------ derivation steps
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A spherical derivation file as its part before the first step and one
 // text per [[steps]] table (with its claims).
 struct StepFile {

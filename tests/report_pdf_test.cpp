@@ -28,38 +28,6 @@ using ::testing::Not;
 
 const std::string fake_pdf = "%PDF-1.4 fake, from the fake latexmk\n";
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-class TempDir {
- public:
-  TempDir() : path_(make_temp_dir()) {}
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] std::string operator/(const std::string& name) const { return path_ + "/" + name; }
-  [[nodiscard]] const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-std::set<std::string> tree(const std::string& dir) {
-  std::set<std::string> paths;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    paths.insert(entry.path().lexically_relative(dir).generic_string());
-  }
-  return paths;
-}
-
 const std::string& small_derivation() {
   static const std::string path = source_path("tests/golden/small-derivation.toml");
   return path;

@@ -40,17 +40,6 @@ const std::vector<std::string>& true_files() {
   return files;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
 // The one claim the wrong file changes: side x*'x of step a11 (eq. 4) is
 // claimed as -kappa. Its cosine is still right; its range is not.
 constexpr const char* true_claim = "arc = [\"x*'\", \"x\"]\nvalue = 'kappa'";
@@ -76,7 +65,7 @@ std::string write_wrong_file(const std::string& dir, const std::string& name,
     text.replace(begin + 1, end - begin - 1, "title = " + title);
   }
   const std::string path = (std::filesystem::path(dir) / name).string();
-  write_text_file(path, text);
+  write_text(path, text);
   return path;
 }
 
@@ -364,7 +353,7 @@ TEST(JunitWriter, EscapesMarkupAndReplacesControlCharacters) {
 TEST(JunitWriter, LoadErrorsAreErrorCases) {
   const std::string dir = make_temp_dir();
   const std::string bad = dir + "/bad.toml";
-  write_text_file(bad, "format = 1\ntitle = \"unterminated\n");
+  write_text(bad, "format = 1\ntitle = \"unterminated\n");
   const VerificationReport r = verify({bad, true_files()[0]});
   ASSERT_EQ(r.load_failures.size(), 1u);
   const std::string xml = junit_of(r);
@@ -429,7 +418,7 @@ TEST(SarifWriter, TrueDerivationsHaveNoResults) {
 TEST(SarifWriter, LoadErrorsAreBadInputResultsAtTheirPosition) {
   const std::string dir = make_temp_dir();
   const std::string bad = dir + "/bad.toml";
-  write_text_file(bad, "format = 1\ntitle = \"unterminated\n");
+  write_text(bad, "format = 1\ntitle = \"unterminated\n");
   const VerificationReport r = verify({bad});
   ASSERT_EQ(r.load_failures.size(), 1u);
   const auto e = report::parse_error_line(r.load_failures[0].lines[0]);

@@ -137,8 +137,9 @@ TEST_F(TrigNormalForm, WorkChargedDoesNotDependOnWhereGiNaCPutsTheSign) {
   const GiNaC::ex other_difference = GiNaC::mul(GiNaC::add(q, -p), r).hold();
   EXPECT_GT(work(other_difference), 0U);
   EXPECT_EQ(work(negated_difference), work(other_difference));
-  // And a sum costs the same whichever term GiNaC puts first.
-  EXPECT_EQ(work(GiNaC::add(p * r, q).hold()), work(GiNaC::add(q, p * r).hold()));
+  // (The order of a sum's terms cannot be forced: GiNaC's add sorts them even
+  // under hold(). Across processes, HardeningLimits.TotalWorkAt... checks
+  // that a file's work is the same twice.)
 }
 
 }  // namespace

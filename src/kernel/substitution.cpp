@@ -4,8 +4,10 @@
 
 #include "kernel/substitution.hpp"
 
+#include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "expr/bounded_expand.hpp"
 #include "kernel/reference.hpp"
@@ -19,6 +21,42 @@ using GiNaC::ex;
 
 ex symbol_of(const derivation::Derivation& d, const std::string& name) {
   return *d.symbols->find(name);
+}
+
+// The expanded form's structure claim (linear in the original coordinates)
+// and its coefficients a_row1, a_row2, a_row3 against the reference, which
+// also go into `matrix_row`.
+void add_coefficient_claims(const Context& context, const ReferenceMatrix& reference,
+                            const derivation::SubstitutionStep& s, std::size_t row,
+                            std::vector<ClaimResult>& claims,
+                            std::array<std::optional<ex>, 3>& matrix_row) {
+  const derivation::Derivation& d = context.model();
+  const std::string what = "the expanded form is linear in " + d.coordinates[0].text + ", " +
+                           d.coordinates[1].text + ", " + d.coordinates[2].text;
+  const std::optional<ex> expanded = expr::bounded_expand(s.expanded.value);
+  if (!expanded) {
+    claims.push_back(ResultMaker::claim(
+        what, ClaimKind::structure, s.expanded.position, Verdict::unproved,
+        "the expanded form is too large to expand (over " +
+            std::to_string(static_cast<long>(expr::max_expanded_terms)) +
+            " terms), so its coefficients cannot be read"));
+    return;
+  }
+  ex linear = 0;
+  std::array<ex, 3> coefficients;
+  for (std::size_t j = 0; j < 3; ++j) {
+    const ex c = symbol_of(d, d.coordinates[j].text);
+    coefficients[j] = expanded->coeff(c, 1);
+    linear += coefficients[j] * c;
+  }
+  claims.push_back(ResultMaker::claim(what, ClaimKind::structure, s.expanded.position,
+                                      context.decide(s.expanded.value, linear)));
+  for (std::size_t j = 0; j < 3; ++j) {
+    const std::string target = "a" + std::to_string(row + 1) + std::to_string(j + 1);
+    claims.push_back(reference_claim(context, reference, target, row, j, coefficients[j],
+                                     s.expanded.position));
+    matrix_row[j] = coefficients[j];
+  }
 }
 
 }  // namespace
@@ -72,38 +110,7 @@ CheckedDerivation check_substitution(const Context& context,
     std::size_t row = 0;
     for (std::size_t i = 0; i < 3; ++i)
       if (last[i].text == s.defines.text) row = i;
-    // The coefficients of the original coordinates are a_row1, a_row2, a_row3.
-    const std::optional<ex> bounded = expr::bounded_expand(s.expanded.value);
-    if (!bounded) {
-      const std::string why = "the expanded form is too large to expand (over " +
-                              std::to_string(static_cast<long>(expr::max_expanded_terms)) +
-                              " terms), so its coefficients cannot be read";
-      claims.push_back(ResultMaker::claim("the expanded form is linear in the coordinates",
-                                          ClaimKind::structure, s.expanded.position,
-                                          Verdict::unproved, why));
-      steps.push_back(ResultMaker::step(s.id.text, s.equation, s.defines.text,
-                                        context.show(s.expanded.value), s.position,
-                                        std::move(claims)));
-      continue;
-    }
-    const ex& expanded = *bounded;
-    ex linear = 0;
-    std::array<ex, 3> coefficients;
-    for (std::size_t j = 0; j < 3; ++j) {
-      const ex c = symbol_of(d, d.coordinates[j].text);
-      coefficients[j] = expanded.coeff(c, 1);
-      linear += coefficients[j] * c;
-    }
-    claims.push_back(ResultMaker::claim(
-        "the expanded form is linear in " + d.coordinates[0].text + ", " + d.coordinates[1].text +
-            ", " + d.coordinates[2].text,
-        ClaimKind::structure, s.expanded.position, context.decide(s.expanded.value, linear)));
-    for (std::size_t j = 0; j < 3; ++j) {
-      const std::string target = "a" + std::to_string(row + 1) + std::to_string(j + 1);
-      claims.push_back(reference_claim(context, reference, target, row, j, coefficients[j],
-                                       s.expanded.position));
-      matrix[row][j] = coefficients[j];
-    }
+    add_coefficient_claims(context, reference, s, row, claims, matrix[row]);
     steps.push_back(ResultMaker::step(s.id.text, s.equation, s.defines.text,
                                       context.show(s.expanded.value), s.position,
                                       std::move(claims)));

@@ -105,11 +105,13 @@ void Converter::note_divisor(const ex& divisor) {
 }
 
 Fraction Converter::convert(const ex& e) {
-  auto& entries = memo_[hasher_.hash(e)];
-  for (const auto& [seen, fraction] : entries)
-    if (seen.is_equal(e)) return fraction;
+  const std::uint64_t key = hasher_.hash(e);
+  if (const auto it = memo_.find(key); it != memo_.end()) {
+    for (const auto& [seen, fraction] : it->second)
+      if (seen.is_equal(e)) return fraction;
+  }
   Fraction result = convert_node(e);
-  memo_[hasher_.hash(e)].emplace_back(e, result);
+  memo_[key].emplace_back(e, result);
   return result;
 }
 
@@ -129,8 +131,7 @@ Fraction Converter::convert_node(const ex& e) {
   if (is_a<GiNaC::add>(e)) {
     const std::vector<ex> terms = operands_in_stable_order(e, hasher_);
     Fraction sum = convert(terms[0]);
-    // Every term is charged, the first too, so the cost is the same
-    // whichever comes first.
+    // Every term is charged, the first too: a sum of n terms costs n.
     budget_.charge(sum.numerator.size(), "a sum");
     for (std::size_t i = 1; i < terms.size(); ++i) {
       const Fraction term = convert(terms[i]);

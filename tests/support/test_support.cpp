@@ -13,16 +13,37 @@
 extern char** environ;
 
 namespace dc::test {
-namespace {
 
-std::string read_file(const std::string& path) {
+std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
-}  // namespace
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::set<std::string> tree(const std::string& dir) {
+  std::set<std::string> paths;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    paths.insert(entry.path().lexically_relative(dir).generic_string());
+  }
+  return paths;
+}
+
+TempDir::TempDir() : path_(make_temp_dir()) {}
+
+TempDir::~TempDir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
+}
+
+std::string TempDir::file(const std::string& name, const std::string& text) const {
+  write_text(*this / name, text);
+  return *this / name;
+}
 
 std::string make_temp_dir() {
   std::string pattern =
@@ -61,8 +82,8 @@ RunResult run_binary(const std::string& binary, const std::vector<std::string>& 
 
   RunResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.out = read_file(out_path);
-  result.err = read_file(err_path);
+  result.out = read_text(out_path);
+  result.err = read_text(err_path);
   std::filesystem::remove_all(dir);
   return result;
 }

@@ -2,6 +2,7 @@
 // Helpers shared by the test programs: run a built binary and capture its
 // output, and locate files in the source tree.
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,31 @@ std::string source_path(const std::string& relative);
 
 /// A fresh empty directory under the system's temporary directory.
 std::string make_temp_dir();
+
+/// The bytes of a file ("" when it cannot be read).
+std::string read_text(const std::string& path);
+
+/// Writes `text` to `path`, replacing what was there.
+void write_text(const std::string& path, const std::string& text);
+
+/// Every path below `dir`, relative, sorted; symbolic links are not followed.
+std::set<std::string> tree(const std::string& dir);
+
+/// A make_temp_dir() directory, removed with all in it when this goes.
+class TempDir {
+ public:
+  TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  ~TempDir();
+  [[nodiscard]] const std::string& path() const { return path_; }
+  /// The path of `name` inside.
+  [[nodiscard]] std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+  /// Writes `text` as `name` inside; returns its path.
+  [[nodiscard]] std::string file(const std::string& name, const std::string& text) const;
+
+ private:
+  std::string path_;
+};
 
 }  // namespace dc::test
