@@ -429,8 +429,9 @@ TEST(HardeningLimits, WorkBudgetAtAndUnderWhatAProofNeeds) {
   const std::string lhs = "sin(3*x)^2";
   const std::string rhs = "(1 - cos(6*x))/2";
   expr::SymbolTable symbols;
-  const GiNaC::ex l = expr::parse_expression(lhs, symbols);
-  const GiNaC::ex r = expr::parse_expression(rhs, symbols);
+  // As written, like the command line: the modular check is charged too.
+  const expr::Parsed l = expr::parse_written(lhs, symbols);
+  const expr::Parsed r = expr::parse_written(rhs, symbols);
   const auto proved_with = [&](std::uint64_t units) {
     trig::DecideOptions options;
     options.work_units = units;

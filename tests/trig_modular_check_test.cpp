@@ -129,8 +129,7 @@ TEST_F(TrigModularCheck, TinyConstantDifferenceIsNonzero) {
   const ex tiny = GiNaC::pow(ex(10), -30);  // exact 10^-30, not a float
   const ModularCheck result = modular_check(pow(sin(x), 2) + pow(cos(x), 2), 1 + tiny, 3);
   EXPECT_EQ(result.outcome, Outcome::nonzero);
-  EXPECT_NE(result.detail.find("lhs - rhs = "), std::string::npos) << result.detail;
-  EXPECT_NE(result.detail.find("at point 1"), std::string::npos) << result.detail;
+  EXPECT_EQ(result.detail, "lhs - rhs is nonzero mod p at the 1st random point");
   EXPECT_EQ(result.points, 1);
 }
 
@@ -162,8 +161,18 @@ TEST_F(TrigModularCheck, DifferentSeedsAgreeOnTruth) {
         << "seed " << seed;
     EXPECT_EQ(outcome_of(pow(sin(x), 2), 1 - cos(x), seed), Outcome::nonzero) << "seed " << seed;
   }
-  EXPECT_NE(modular_check(pow(sin(x), 2), 1 - cos(x), 1).detail,
-            modular_check(pow(sin(x), 2), 1 - cos(x), 2).detail);
+}
+
+// One random prime per run (issue 18): every check of the process draws its
+// points modulo the same prime, which has square roots of 2 and 3.
+TEST_F(TrigModularCheck, OnePrimePerRun) {
+  const ModularCheck first = modular_check(pow(sin(x), 2), 1 - cos(x), 1);
+  const ModularCheck second = modular_check(cos(x + GiNaC::Pi / 12), sin(y), 99);
+  ASSERT_GE(first.prime_bits, 127u);
+  EXPECT_EQ(first.prime, second.prime);
+  const ModularCheck with_root = modular_check(root(2) * root(3), root(6), 5);
+  EXPECT_EQ(with_root.outcome, Outcome::zero_at_all_points);
+  EXPECT_EQ(with_root.prime, first.prime);
 }
 
 // --- outside the evaluator ---------------------------------------------------

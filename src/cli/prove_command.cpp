@@ -73,6 +73,15 @@ void print_text(std::ostream& out, const trig::IdentityVerdict& v, const ProveOp
     }
     out << '\n';
   }
+  if (!v.radicand_conditions().empty()) {
+    out << "  real where:";
+    const char* separator = " ";
+    for (const auto& s : v.radicand_conditions()) {
+      out << separator << show(s, symbols) << " >= 0";
+      separator = ", ";
+    }
+    out << '\n';
+  }
   out << (v.verdict() == trig::Verdict::unproved ? "  why: " : "  how: ") << v.reason() << '\n';
 }
 
@@ -85,6 +94,10 @@ nlohmann::json to_json(const trig::IdentityVerdict& v, const ProveOptions& o,
   j["reason"] = v.reason();
   j["side_conditions"] = nlohmann::json::array();
   for (const auto& s : v.side_conditions()) j["side_conditions"].push_back(show(s, symbols));
+  j["radicand_conditions"] = nlohmann::json::array();
+  for (const auto& s : v.radicand_conditions()) {
+    j["radicand_conditions"].push_back(show(s, symbols));
+  }
   if (const auto& c = v.counterexample()) {
     nlohmann::json angles = nlohmann::json::object();
     for (const auto& a : c->angles) angles[a.name] = a.degrees;
@@ -103,15 +116,15 @@ nlohmann::json to_json(const trig::IdentityVerdict& v, const ProveOptions& o,
 
 int run_prove(const ProveOptions& o, Streams streams) {
   expr::SymbolTable symbols;
-  GiNaC::ex lhs, rhs;
+  expr::Parsed lhs, rhs;
   try {
-    lhs = expr::parse_expression(o.lhs, symbols, o.limits.limits);
+    lhs = expr::parse_written(o.lhs, symbols, o.limits.limits);
   } catch (const expr::SourceError& e) {
     streams.err << expr::format_error("<lhs>", e) << '\n';
     return exit_bad_input;
   }
   try {
-    rhs = expr::parse_expression(o.rhs, symbols, o.limits.limits);
+    rhs = expr::parse_written(o.rhs, symbols, o.limits.limits);
   } catch (const expr::SourceError& e) {
     streams.err << expr::format_error("<rhs>", e) << '\n';
     return exit_bad_input;

@@ -612,9 +612,9 @@ class Loader {
     }
     const SourcePosition origin{quote.line, quote.column + 1};
     try {
-      GiNaC::ex value =
-          expr::parse_expression(text, *derivation_.symbols, limits_.expressions, origin);
-      return Expression{text, std::move(value), origin};
+      expr::Parsed parsed =
+          expr::parse_written(text, *derivation_.symbols, limits_.expressions, origin);
+      return Expression{text, std::move(parsed.value), origin, std::move(parsed.syntax)};
     } catch (const expr::SourceError& error) {
       problems_.add(error.position(), error.what());
       return std::nullopt;

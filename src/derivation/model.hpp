@@ -14,6 +14,7 @@
 #include <ginac/ginac.h>
 
 #include "expr/source_position.hpp"
+#include "expr/syntax.hpp"
 #include "expr/symbol_table.hpp"
 
 namespace dc::derivation {
@@ -32,6 +33,9 @@ struct Expression {
   std::string text;
   GiNaC::ex value;
   SourcePosition position;
+  /// The tree of what was written, from which the kernel reads divisors and
+  /// radicands that GiNaC's `value` may have cancelled (expr/syntax.hpp).
+  expr::SyntaxTree written;
 };
 
 enum class Method { spherical, substitution, matrix_product };

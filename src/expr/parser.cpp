@@ -16,6 +16,7 @@ namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
+using Kind = SyntaxNode::Kind;
 
 enum class TokenKind {
   number,
@@ -419,8 +420,8 @@ class Parser {
     current_ = lexer_.next();
   }
 
-  ex parse_all() {
-    ex result = parse_sum(0);
+  Parsed parse_all() {
+    Parsed result = parse_sum(0);
     if (current_.kind == TokenKind::right_paren) {
       throw SourceError(current_.position, "unmatched ')'");
     }
@@ -452,41 +453,59 @@ class Parser {
   }
 
   // sum := product (('+' | '-') product)*
-  ex parse_sum(std::size_t depth) {
-    Operands terms(Operands::Kind::sum, parse_product(depth));
+  Parsed parse_sum(std::size_t depth) {
+    Parsed first = parse_product(depth);
+    std::vector<SyntaxTree> written{first.syntax};
+    Operands terms(Operands::Kind::sum, std::move(first.value));
     while (current_.kind == TokenKind::plus || current_.kind == TokenKind::minus) {
       const Token op = current_;
       advance();
-      ex term = parse_product(depth);
-      if (op.kind == TokenKind::minus) term = guarded(op, [&] { return -term; });
-      terms.count(term);
+      Parsed term = parse_product(depth);
+      if (op.kind == TokenKind::minus) {
+        term.value = guarded(op, [&] { return -term.value; });
+        term.syntax = make_node(Kind::negate, {term.syntax}, op.position, term.value);
+      }
+      written.push_back(term.syntax);
+      terms.count(term.value);
       check_number_digits(terms.digits(), op, "sum");
-      terms.append(std::move(term), op, guard());
+      terms.append(std::move(term.value), op, guard());
     }
-    return terms.build(guard());
+    return combined(Kind::sum, std::move(written), terms.build(guard()));
+  }
+
+  // One operand stays itself; several become one node at the first's place.
+  static Parsed combined(Kind kind, std::vector<SyntaxTree> written, ex value) {
+    if (written.size() == 1) return Parsed{std::move(value), written.front()};
+    const SourcePosition at = written.front()->position;
+    SyntaxTree node = make_node(kind, std::move(written), at, value);
+    return Parsed{std::move(value), std::move(node)};
   }
 
   // product := unary (('*' | '/') unary)*
-  ex parse_product(std::size_t depth) {
+  Parsed parse_product(std::size_t depth) {
     const Token first = current_;
-    Operands factors(Operands::Kind::product, parse_unary(depth));
+    Parsed head = parse_unary(depth);
+    std::vector<SyntaxTree> written{head.syntax};
+    Operands factors(Operands::Kind::product, std::move(head.value));
     bool several = false;
     while (current_.kind == TokenKind::star || current_.kind == TokenKind::slash) {
       const Token op = current_;
       advance();
-      ex factor = parse_unary(depth);
+      Parsed factor = parse_unary(depth);
       if (op.kind == TokenKind::slash) {
-        if (factor.is_zero()) throw SourceError(op.position, "division by zero");
-        factor = guarded(op, [&] { return GiNaC::pow(factor, -1); });
+        if (factor.value.is_zero()) throw SourceError(op.position, "division by zero");
+        factor.value = guarded(op, [&] { return GiNaC::pow(factor.value, -1); });
+        factor.syntax = make_node(Kind::reciprocal, {factor.syntax}, op.position, factor.value);
       }
-      factors.count(factor);
+      written.push_back(factor.syntax);
+      factors.count(factor.value);
       check_number_digits(factors.digits(), op, "product");
-      factors.append(std::move(factor), op, guard());
+      factors.append(std::move(factor.value), op, guard());
       several = true;
     }
     const ex product = factors.build(guard());
     if (several) check_exponents(product, first, "the powers of this product combine to");
-    return product;
+    return combined(Kind::product, std::move(written), product);
   }
 
   // Refuses an operand before GiNaC computes with it when the numbers of its
@@ -518,27 +537,33 @@ class Parser {
   }
 
   // unary := ('+' | '-') unary | power
-  ex parse_unary(std::size_t depth) {
+  Parsed parse_unary(std::size_t depth) {
     if (current_.kind == TokenKind::plus || current_.kind == TokenKind::minus) {
       const Token op = current_;
       enter(depth + 1, op);
       advance();
-      const ex operand = parse_unary(depth + 1);
-      return op.kind == TokenKind::minus ? guarded(op, [&] { return -operand; }) : operand;
+      Parsed operand = parse_unary(depth + 1);
+      if (op.kind == TokenKind::plus) return operand;
+      ex negated = guarded(op, [&] { return -operand.value; });
+      SyntaxTree node = make_node(Kind::negate, {operand.syntax}, op.position, negated);
+      return Parsed{std::move(negated), std::move(node)};
     }
     return parse_power(depth);
   }
 
   // power := primary ('^' unary)?   (right-associative through unary)
-  ex parse_power(std::size_t depth) {
-    const ex base = parse_primary(depth);
+  Parsed parse_power(std::size_t depth) {
+    Parsed base = parse_primary(depth);
     if (current_.kind != TokenKind::caret) return base;
     const Token op = current_;
     enter(depth + 1, op);
     advance();
     const Token exponent_start = current_;
-    const ex exponent = parse_unary(depth + 1);
-    return build_power(base, exponent, op, exponent_start);
+    Parsed exponent = parse_unary(depth + 1);
+    ex power = build_power(base.value, exponent.value, op, exponent_start);
+    SyntaxTree node =
+        make_node(Kind::power, {base.syntax, exponent.syntax}, base.syntax->position, power);
+    return Parsed{std::move(power), std::move(node)};
   }
 
   ex build_power(const ex& base, const ex& exponent, const Token& op, const Token& exponent_at) {
@@ -573,7 +598,7 @@ class Parser {
     return power;
   }
 
-  ex parse_primary(std::size_t depth) {
+  Parsed parse_primary(std::size_t depth) {
     const Token t = current_;
     switch (t.kind) {
       case TokenKind::number:
@@ -585,7 +610,7 @@ class Parser {
       case TokenKind::left_paren: {
         enter(depth + 1, t);
         advance();
-        ex inner = parse_sum(depth + 1);
+        Parsed inner = parse_sum(depth + 1);
         expect_closing(t);
         return inner;
       }
@@ -609,12 +634,20 @@ class Parser {
     throw SourceError(current_.position, "expected ')' before " + describe(current_));
   }
 
-  ex number_with_unit(const Token& t) {
-    ex value = exact_number(t.text);
+  Parsed number_with_unit(const Token& t) {
+    const cln::cl_RA number = exact_number(t.text);
+    const ex value = numeric(number);
     const bool deg_word = current_.kind == TokenKind::identifier && current_.text == "deg";
     if ((deg_word || current_.kind == TokenKind::degree_sign) && current_.touches_previous) {
       advance();
-      return value * GiNaC::Pi / 180;
+      // n degrees is the product (n/180) * pi.
+      const cln::cl_RA fraction = number / 180;
+      ex radians = value * GiNaC::Pi / 180;
+      SyntaxTree node = make_node(Kind::product,
+                                  {make_number(fraction, t.position, numeric(fraction)),
+                                   make_node(Kind::pi, {}, t.position, GiNaC::Pi)},
+                                  t.position, radians);
+      return Parsed{std::move(radians), std::move(node)};
     }
     if (deg_word) {
       throw SourceError(current_.position, "'deg' must follow its number directly, as in 90deg");
@@ -622,22 +655,22 @@ class Parser {
     if (current_.kind == TokenKind::degree_sign) {
       throw SourceError(current_.position, "'°' must follow its number directly, as in 90°");
     }
-    return value;
+    return Parsed{value, make_number(number, t.position, value)};
   }
 
-  static ex exact_number(const std::string& text) {
+  static cln::cl_RA exact_number(const std::string& text) {
     const auto point = text.find('.');
-    if (point == std::string::npos) return numeric(cln::cl_I(text.c_str()));
+    if (point == std::string::npos) return cln::cl_I(text.c_str());
     const std::string digits = text.substr(0, point) + text.substr(point + 1);
     const auto decimals = static_cast<uintL>(text.size() - point - 1);
     const cln::cl_I numerator(digits.c_str());
     const cln::cl_I denominator = cln::expt_pos(cln::cl_I(10), decimals);
-    return numeric(cln::cl_RA(numerator / denominator));
+    return numerator / denominator;
   }
 
-  ex identifier(const Token& t, std::size_t depth) {
+  Parsed identifier(const Token& t, std::size_t depth) {
     const std::string& name = t.text;
-    if (name == "pi") return GiNaC::Pi;
+    if (name == "pi") return Parsed{GiNaC::Pi, make_node(Kind::pi, {}, t.position, GiNaC::Pi)};
     const bool is_function = name == "sin" || name == "cos" || name == "tan" || name == "sqrt";
     if (current_.kind == TokenKind::left_paren) {
       if (!is_function) {
@@ -647,16 +680,29 @@ class Parser {
       const Token open = current_;
       enter(depth + 1, t);  // the call is the level: point at its name, as other errors do
       advance();
-      const ex argument = parse_sum(depth + 1);
+      const Parsed argument = parse_sum(depth + 1);
       expect_closing(open);
-      return apply_function(name, argument, t);
+      ex value = apply_function(name, argument.value, t);
+      const Kind kind = name == "sin"   ? Kind::sin
+                        : name == "cos" ? Kind::cos
+                        : name == "tan" ? Kind::tan
+                                        : Kind::sqrt;
+      SyntaxTree node = make_node(kind, {argument.syntax}, t.position, value);
+      return Parsed{std::move(value), std::move(node)};
     }
     if (is_function) {
       throw SourceError(t.position,
                         "'" + name + "' needs an argument in parentheses, as in " + name + "(x)");
     }
     if (name == "deg") throw SourceError(t.position, "'deg' must follow a number, as in 90deg");
-    if (auto symbol = symbols_.lookup(name)) return *symbol;
+    if (auto symbol = symbols_.lookup(name)) {
+      auto node = std::make_shared<SyntaxNode>();
+      node->kind = Kind::symbol;
+      node->position = t.position;
+      node->symbol = *symbol;
+      node->value = *symbol;
+      return Parsed{*symbol, std::move(node)};
+    }
     // A few names help; all of a hostile file's thousands would make each
     // message as long as the file.
     constexpr std::size_t max_names_shown = 20;
@@ -717,8 +763,8 @@ class Parser {
 
 }  // namespace
 
-ex parse_expression(std::string_view text, SymbolTable& symbols, const Limits& limits,
-                    SourcePosition origin) {
+Parsed parse_written(std::string_view text, SymbolTable& symbols, const Limits& limits,
+                     SourcePosition origin) {
   if (text.size() > limits.max_expression_bytes) {
     throw SourceError(origin, "expression is " + std::to_string(text.size()) +
                                   " bytes, over the limit of " +
@@ -726,6 +772,11 @@ ex parse_expression(std::string_view text, SymbolTable& symbols, const Limits& l
                                   " (raise it with --max-expression-bytes)");
   }
   return Parser(text, symbols, limits, origin).parse_all();
+}
+
+ex parse_expression(std::string_view text, SymbolTable& symbols, const Limits& limits,
+                    SourcePosition origin) {
+  return parse_written(text, symbols, limits, origin).value;
 }
 
 }  // namespace dc::expr

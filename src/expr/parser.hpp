@@ -21,14 +21,20 @@
 #include "expr/limits.hpp"
 #include "expr/source_position.hpp"
 #include "expr/symbol_table.hpp"
+#include "expr/syntax.hpp"
 
 namespace dc::expr {
 
-/// Parses `text` into an exact GiNaC expression over `symbols`.
-/// `origin` is the position of text's first character in its file, so errors
-/// inside a string of a derivation file point into that file.
-/// Throws SourceError (with the position) on any syntax error, unknown name,
-/// limit hit, or arithmetic error such as a division by zero.
+/// Parses `text` into an exact GiNaC expression over `symbols`, with the
+/// tree of what was written (expr/syntax.hpp), from which divisors and
+/// radicands are read. `origin` is the position of text's first character in
+/// its file, so errors inside a string of a derivation file point into that
+/// file. Throws SourceError (with the position) on any syntax error, unknown
+/// name, limit hit, or arithmetic error such as a division by zero.
+[[nodiscard]] Parsed parse_written(std::string_view text, SymbolTable& symbols,
+                                   const Limits& limits = {}, SourcePosition origin = {});
+
+/// parse_written(...).value, for callers that need no domain.
 [[nodiscard]] GiNaC::ex parse_expression(std::string_view text, SymbolTable& symbols,
                                          const Limits& limits = {}, SourcePosition origin = {});
 

@@ -27,8 +27,7 @@ AngleBox box_or_empty(const derivation::Derivation& d, std::string& error) {
 
 }  // namespace
 
-Context::Context(const derivation::Derivation& d, const CheckOptions& options,
-                 trig::WorkPool& pool)
+Context::Context(const derivation::Derivation& d, const CheckOptions& options, trig::WorkPool& pool)
     : model_(d),
       options_(options),
       pool_(pool),
@@ -37,6 +36,24 @@ Context::Context(const derivation::Derivation& d, const CheckOptions& options,
 
 trig::IdentityVerdict Context::decide(const GiNaC::ex& lhs, const GiNaC::ex& rhs) const {
   return decider_.decide(lhs, rhs);
+}
+
+namespace {
+// What was written, or (for an expression not read from a file) GiNaC's form.
+expr::Parsed as_written(const derivation::Expression& e) {
+  if (e.written) return expr::Parsed{e.value, e.written};
+  return expr::parsed_of(e.value);
+}
+}  // namespace
+
+trig::IdentityVerdict Context::decide(const derivation::Expression& lhs,
+                                      const derivation::Expression& rhs) const {
+  return decider_.decide(as_written(lhs), as_written(rhs));
+}
+
+trig::IdentityVerdict Context::decide(const derivation::Expression& lhs,
+                                      const GiNaC::ex& rhs) const {
+  return decider_.decide(as_written(lhs), expr::parsed_of(rhs));
 }
 
 std::string Context::show(const GiNaC::ex& e) const { return expr::print(e, *model_.symbols); }

@@ -21,6 +21,12 @@ class Context {
 
   /// lhs = rhs for all angles, counterexamples searched in the domain first.
   [[nodiscard]] trig::IdentityVerdict decide(const GiNaC::ex& lhs, const GiNaC::ex& rhs) const;
+  /// The same, with each written side's divisors and radicands kept from
+  /// what the file says (derivation::Expression::written).
+  [[nodiscard]] trig::IdentityVerdict decide(const derivation::Expression& lhs,
+                                             const derivation::Expression& rhs) const;
+  [[nodiscard]] trig::IdentityVerdict decide(const derivation::Expression& lhs,
+                                             const GiNaC::ex& rhs) const;
   /// A budget for one piece of proof work, drawn from the file's pool too.
   [[nodiscard]] trig::Budget budget() const { return trig::Budget(options_.work_units, &pool_); }
   [[nodiscard]] const trig::WorkPool& pool() const { return pool_; }

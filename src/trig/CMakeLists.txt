@@ -9,6 +9,7 @@ add_library(dc_trig STATIC
   normal_form.cpp
   counterexample.cpp
   structural_hash.cpp
+  written_domain.cpp
   decide.cpp
   verdict.cpp
   testing_hooks.cpp

@@ -1,6 +1,7 @@
 #include "trig/counterexample.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -20,11 +21,14 @@ using GiNaC::numeric;
 
 constexpr int shown_digits = 50;
 constexpr long working_digits = 60;
+constexpr long max_working_digits = 3840;
 constexpr std::size_t max_attempts_per_phase = 64;
 
 // Multipliers k of 15 degrees tried when a symbol has no domain: 30, 45, 60,
-// 15, 75, 120, 135, 150, 105, 165 degrees (for a base angle x/m, times m).
-const std::vector<long> free_multiples{2, 3, 4, 1, 5, 8, 9, 10, 7, 11};
+// 15, 75, 120, 135, 150, 105, 165 degrees, then the quarter turns, where a
+// side may be defined only (sqrt(sin(x) - 1) at 90 degrees); for a base
+// angle x/m, times m.
+const std::vector<long> free_multiples{2, 3, 4, 1, 5, 8, 9, 10, 7, 11, 6, 18, 0, 12};
 // tan(u/2) at rational points of the unit circle: cos u, sin u rational.
 const std::vector<std::pair<long, long>> circle_points{{1, 2}, {1, 3}, {2, 3}, {1, 4}, {3, 4},
                                                        {2, 5}, {3, 5}, {1, 5}, {4, 5}, {2, 7}};
@@ -158,10 +162,13 @@ Surd surd_power(const Surd& base, std::uint32_t n) {
   return result;
 }
 
+enum class Sign { negative, zero, positive, unknown };
+
 // Exact value of p at the point, as a polynomial in pi (bare symbols are
-// rational multiples of pi there): is it nonzero?
-bool nonzero_at(const AngleBasis& basis, const TrigPoly& p, const std::vector<SymbolInfo>& symbols,
-                const std::vector<Value>& point) {
+// rational multiples of pi there), by power of pi.
+std::map<std::uint64_t, Surd> value_at(const AngleBasis& basis, const TrigPoly& p,
+                                       const std::vector<SymbolInfo>& symbols,
+                                       const std::vector<Value>& point) {
   const PolyRing ring = basis.ring();
   std::vector<std::pair<Surd, Surd>> angle_values;
   for (const auto& a : basis.angles()) {
@@ -205,8 +212,50 @@ bool nonzero_at(const AngleBasis& basis, const TrigPoly& p, const std::vector<Sy
     }
     by_pi_power[pi_power] += value;
   }
-  return std::any_of(by_pi_power.begin(), by_pi_power.end(),
-                     [](const auto& kv) { return !kv.second.is_zero(); });
+  for (auto it = by_pi_power.begin(); it != by_pi_power.end();) {
+    it = it->second.is_zero() ? by_pi_power.erase(it) : std::next(it);
+  }
+  return by_pi_power;
+}
+
+bool nonzero_at(const AngleBasis& basis, const TrigPoly& p, const std::vector<SymbolInfo>& symbols,
+                const std::vector<Value>& point) {
+  return !value_at(basis, p, symbols, point).empty();
+}
+
+// The sign of p at the point: exact zero, else the sign of the exact value
+// (a number of Q(sqrt 2, sqrt 3, ...), nonzero) read at 60 digits, which
+// cannot be wrong for a value this far from 0; unknown with powers of pi.
+Sign sign_at(const AngleBasis& basis, const TrigPoly& p, const std::vector<SymbolInfo>& symbols,
+             const std::vector<Value>& point) {
+  const auto values = value_at(basis, p, symbols, point);
+  if (values.empty()) return Sign::zero;
+  if (values.size() != 1 || values.begin()->first != 0) return Sign::unknown;
+  const ScopedDigits digits(working_digits);
+  const ex v = values.begin()->second.to_ex().evalf();
+  if (!GiNaC::is_a<numeric>(v)) return Sign::unknown;
+  const numeric n = GiNaC::ex_to<numeric>(v);
+  if (GiNaC::abs(n) < GiNaC::pow(numeric(10), -(working_digits - 10))) return Sign::unknown;
+  return n.is_positive() ? Sign::positive : Sign::negative;
+}
+
+bool satisfies(const AngleBasis& basis, const PointConditions& conditions,
+               const std::vector<SymbolInfo>& symbols, const std::vector<Value>& point,
+               Budget& budget) {
+  for (const TrigPoly* p : conditions.nonzero) {
+    budget.charge(p->size() + 1, "the counterexample search");
+    if (!nonzero_at(basis, *p, symbols, point)) return false;
+  }
+  for (const TrigPoly* p : conditions.nonnegative) {
+    budget.charge(p->size() + 1, "the counterexample search");
+    const Sign sign = sign_at(basis, *p, symbols, point);
+    if (sign != Sign::zero && sign != Sign::positive) return false;
+  }
+  for (const TrigPoly* p : conditions.positive) {
+    budget.charge(p->size() + 1, "the counterexample search");
+    if (sign_at(basis, *p, symbols, point) != Sign::positive) return false;
+  }
+  return true;
 }
 
 std::string degrees_text(const SymbolInfo& s, const Value& v, bool* exact) {
@@ -238,6 +287,8 @@ std::string degrees_text(const SymbolInfo& s, const Value& v, bool* exact) {
   return (negative ? "-" : "") + text;
 }
 
+// Both sides at the point, with enough digits that the difference shows:
+// 50 significant digits, more when the sides agree further than that.
 std::optional<Counterexample> describe(const std::vector<SymbolInfo>& symbols,
                                        const std::vector<Value>& point, const ex& lhs,
                                        const ex& rhs, bool exact) {
@@ -256,13 +307,48 @@ std::optional<Counterexample> describe(const std::vector<SymbolInfo>& symbols,
     }
     c.angles.push_back(a);
   }
-  const ScopedDigits digits(working_digits);
-  const auto left = evaluate(lhs, substitution);
-  const auto right = evaluate(rhs, substitution);
-  if (!left || !right) return std::nullopt;
-  c.left_value = format_significant(*left, shown_digits);
-  c.right_value = format_significant(*right, shown_digits);
-  return c;
+  for (long digits = working_digits; digits <= max_working_digits; digits *= 4) {
+    const ScopedDigits scoped(digits);
+    const auto left = evaluate(lhs, substitution);
+    const auto right = evaluate(rhs, substitution);
+    if (!left || !right) return std::nullopt;
+    const numeric scale = std::max({numeric(1), GiNaC::abs(*left), GiNaC::abs(*right)});
+    const numeric gap = GiNaC::abs(*left - *right) / scale;
+    // Digits at which the sides part, with 10 guard digits of this precision.
+    if (gap.is_zero() || gap < GiNaC::pow(numeric(10), -(digits - 10))) continue;
+    const double parted = -std::log10(gap.to_double() > 0 ? gap.to_double() : 1e-300);
+    const int shown = std::max(shown_digits, static_cast<int>(parted) + 5);
+    if (shown > digits - 5) continue;
+    c.left_value = format_significant(*left, shown);
+    c.right_value = format_significant(*right, shown);
+    return c;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::vector<Value>> search(const AngleBasis& basis,
+                                         const std::vector<SymbolInfo>& symbols,
+                                         const PointConditions& conditions, Budget& budget) {
+  // Phase 1: multiples of 15 degrees, exact in Q(sqrt 2, sqrt 3).
+  std::vector<const std::vector<Value>*> nice;
+  for (const auto& s : symbols) nice.push_back(&s.nice);
+  for (std::size_t a = 0; a < combinations(nice); ++a) {
+    const auto point = combination(nice, a);
+    if (satisfies(basis, conditions, symbols, point, budget)) return point;
+  }
+  // Phase 2: rational points of the unit circle, where sin(12x) and such do
+  // not vanish. A symbol that also appears bare would take a value that is
+  // not a rational multiple of pi, which we cannot evaluate exactly.
+  std::vector<const std::vector<Value>*> mixed;
+  for (const auto& s : symbols) {
+    if (s.angle && s.bare) return std::nullopt;
+    mixed.push_back(s.angle ? &s.circle : &s.nice);
+  }
+  for (std::size_t a = 0; a < combinations(mixed); ++a) {
+    const auto point = combination(mixed, a);
+    if (satisfies(basis, conditions, symbols, point, budget)) return point;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -303,39 +389,39 @@ std::string format_significant(const numeric& x, int digits) {
   return (cln::minusp(value) ? "-" : "") + text;
 }
 
-std::optional<Counterexample> find_exact_counterexample(
-    const AngleBasis& basis, const TrigPoly& difference, const TrigPoly& left_denominator,
-    const TrigPoly& right_denominator, const ex& lhs, const ex& rhs, const DegreeDomain& domain) {
+std::optional<Counterexample> find_exact_counterexample(const AngleBasis& basis,
+                                                        const PointConditions& conditions,
+                                                        const ex& lhs, const ex& rhs,
+                                                        const DegreeDomain& domain,
+                                                        Budget& budget) {
   const std::vector<SymbolInfo> symbols = symbols_of(basis, domain);
-  const auto works = [&](const std::vector<Value>& point) {
-    return nonzero_at(basis, difference, symbols, point) &&
-           nonzero_at(basis, left_denominator, symbols, point) &&
-           nonzero_at(basis, right_denominator, symbols, point);
-  };
-  // Phase 1: multiples of 15 degrees, exact in Q(sqrt 2, sqrt 3).
-  std::vector<const std::vector<Value>*> nice;
-  for (const auto& s : symbols) nice.push_back(&s.nice);
-  for (std::size_t a = 0; a < combinations(nice); ++a) {
-    const auto point = combination(nice, a);
-    if (works(point)) return describe(symbols, point, lhs, rhs, true);
+  const auto point = search(basis, symbols, conditions, budget);
+  if (!point) return std::nullopt;
+  return describe(symbols, *point, lhs, rhs, true);
+}
+
+std::optional<std::vector<AngleValue>> find_defined_point(const AngleBasis& basis,
+                                                          const PointConditions& conditions,
+                                                          const DegreeDomain& domain,
+                                                          Budget& budget) {
+  const std::vector<SymbolInfo> symbols = symbols_of(basis, domain);
+  const auto point = search(basis, symbols, conditions, budget);
+  if (!point) return std::nullopt;
+  std::vector<AngleValue> angles;
+  for (std::size_t i = 0; i < symbols.size(); ++i) {
+    AngleValue a;
+    a.name = symbols[i].symbol.get_name();
+    a.degrees = degrees_text(symbols[i], (*point)[i], &a.exact_degrees);
+    angles.push_back(a);
   }
-  // Phase 2: rational points of the unit circle, where sin(12x) and such do
-  // not vanish. A symbol that also appears bare would take a value that is
-  // not a rational multiple of pi, which we cannot evaluate exactly.
-  std::vector<const std::vector<Value>*> mixed;
-  for (const auto& s : symbols) {
-    if (s.angle && s.bare) return std::nullopt;
-    mixed.push_back(s.angle ? &s.circle : &s.nice);
-  }
-  for (std::size_t a = 0; a < combinations(mixed); ++a) {
-    const auto point = combination(mixed, a);
-    if (works(point)) return describe(symbols, point, lhs, rhs, true);
-  }
-  return std::nullopt;
+  return angles;
 }
 
 std::optional<Counterexample> find_numeric_counterexample(const ex& lhs, const ex& rhs,
-                                                          const DegreeDomain& domain) {
+                                                          const DegreeDomain& domain,
+                                                          const std::vector<ex>& divisors,
+                                                          const std::vector<ex>& radicands,
+                                                          Budget& budget) {
   std::set<std::string> seen;
   std::vector<SymbolInfo> symbols;
   for (const ex& side : {lhs, rhs}) {
@@ -361,16 +447,26 @@ std::optional<Counterexample> find_numeric_counterexample(const ex& lhs, const e
     for (const auto& s : symbols) lists.push_back(use_circle ? &s.circle : &s.nice);
     for (std::size_t a = 0; a < std::min<std::size_t>(combinations(lists), 8); ++a) {
       const auto point = combination(lists, a);
+      budget.charge(divisors.size() + radicands.size() + 2, "the counterexample search");
       GiNaC::exmap substitution;
       for (std::size_t i = 0; i < symbols.size(); ++i)
         substitution[symbols[i].symbol] = value_in_radians(symbols[i], point[i]);
-      const auto left = evaluate(lhs, substitution);
-      const auto right = evaluate(rhs, substitution);
-      if (!left || !right) continue;
-      const numeric scale = std::max({numeric(1), GiNaC::abs(*left), GiNaC::abs(*right)});
-      if (GiNaC::abs(*left - *right) > scale * GiNaC::pow(numeric(10), -40)) {
-        return describe(symbols, point, lhs, rhs, false);
-      }
+      // Only where every written divisor is clearly nonzero and every
+      // radicand clearly positive: the sides are defined there.
+      const numeric clear = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -40));
+      const auto defined = [&] {
+        for (const ex& d : divisors) {
+          const auto v = evaluate(d, substitution);
+          if (!v || GiNaC::abs(*v) < clear) return false;
+        }
+        for (const ex& r : radicands) {
+          const auto v = evaluate(r, substitution);
+          if (!v || *v < clear) return false;
+        }
+        return true;
+      };
+      if (!defined()) continue;
+      if (auto c = describe(symbols, point, lhs, rhs, false)) return c;
     }
   }
   return std::nullopt;

@@ -8,10 +8,12 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <ginac/ginac.h>
 
 #include "trig/angles.hpp"
+#include "trig/budget.hpp"
 #include "trig/trig_poly.hpp"
 #include "trig/verdict.hpp"
 
@@ -19,19 +21,36 @@ namespace dc::trig::detail {
 
 using DegreeDomain = std::map<std::string, std::pair<GiNaC::numeric, GiNaC::numeric>>;
 
-/// A point where `difference` is exactly nonzero and both denominators are
-/// exactly nonzero, preferring points inside `domain`; nullopt if none of the
-/// candidates qualifies.
-[[nodiscard]] std::optional<Counterexample> find_exact_counterexample(
-    const AngleBasis& basis, const TrigPoly& difference, const TrigPoly& left_denominator,
-    const TrigPoly& right_denominator, const GiNaC::ex& lhs, const GiNaC::ex& rhs,
-    const DegreeDomain& domain);
+/// What a point must satisfy: polynomials exactly nonzero there (the
+/// difference, denominators, written divisors), >= 0 (written radicands, as
+/// numerator * denominator), > 0 (for a point inside a side's domain).
+struct PointConditions {
+  std::vector<const TrigPoly*> nonzero;
+  std::vector<const TrigPoly*> nonnegative;
+  std::vector<const TrigPoly*> positive;
+};
 
-/// A point where lhs and rhs, evaluated with 60 digits, differ clearly (by
-/// more than 1e-40 relative). For when the normal form was not computed.
-[[nodiscard]] std::optional<Counterexample> find_numeric_counterexample(const GiNaC::ex& lhs,
-                                                                        const GiNaC::ex& rhs,
-                                                                        const DegreeDomain& domain);
+/// A point satisfying `conditions` (the difference among `nonzero`),
+/// preferring points inside `domain`, with both sides shown to enough
+/// digits to see them differ; nullopt if no candidate qualifies. Charges
+/// `budget` per candidate (BudgetExceeded propagates).
+[[nodiscard]] std::optional<Counterexample> find_exact_counterexample(
+    const AngleBasis& basis, const PointConditions& conditions, const GiNaC::ex& lhs,
+    const GiNaC::ex& rhs, const DegreeDomain& domain, Budget& budget);
+
+/// A point satisfying `conditions`, for showing that a side is defined
+/// somewhere; nullopt if no candidate qualifies.
+[[nodiscard]] std::optional<std::vector<AngleValue>> find_defined_point(
+    const AngleBasis& basis, const PointConditions& conditions, const DegreeDomain& domain,
+    Budget& budget);
+
+/// A point where every divisor is clearly nonzero, every radicand clearly
+/// positive, and lhs and rhs differ at high precision (up to 3,840 digits).
+/// For when the normal form was not computed; the point is not exact.
+[[nodiscard]] std::optional<Counterexample> find_numeric_counterexample(
+    const GiNaC::ex& lhs, const GiNaC::ex& rhs, const DegreeDomain& domain,
+    const std::vector<GiNaC::ex>& divisors, const std::vector<GiNaC::ex>& radicands,
+    Budget& budget);
 
 /// x to `digits` significant digits, e.g. "0.75000000000000000000" or
 /// "-1.2500000000000000000e-31"; "0" for zero.

@@ -8,6 +8,7 @@
 
 #include <ginac/ginac.h>
 
+#include "expr/syntax.hpp"
 #include "trig/budget.hpp"
 #include "trig/verdict.hpp"
 
@@ -29,10 +30,17 @@ class IdentityDecider {
  public:
   explicit IdentityDecider(DecideOptions options = {}) : options_(std::move(options)) {}
 
-  /// Decides lhs = rhs for all real values of the symbols where both sides
-  /// are defined. Runs the normal form and the independent modular check;
-  /// throws InternalError when they disagree. Never throws for hard input:
-  /// a budget or fragment problem is an UNPROVED verdict.
+  /// Decides lhs = rhs for all real values of the symbols where both sides,
+  /// as written, are defined: every divisor nonzero, every radicand >= 0.
+  /// A side that divides by what is identically zero is UNPROVED (cause
+  /// undefined), never PROVED; a REFUTED verdict always carries a point at
+  /// which both sides are defined and differ. Runs the normal form and the
+  /// independent modular check (which reads the written trees); throws
+  /// InternalError when they disagree. Never throws for hard input: a
+  /// budget or fragment problem is an UNPROVED verdict.
+  [[nodiscard]] IdentityVerdict decide(const expr::Parsed& lhs, const expr::Parsed& rhs) const;
+  /// decide() of expressions the kernel built itself, whose GiNaC form is
+  /// what they are (no written divisor to keep).
   [[nodiscard]] IdentityVerdict decide(const GiNaC::ex& lhs, const GiNaC::ex& rhs) const;
 
  private:

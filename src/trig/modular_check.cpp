@@ -6,7 +6,9 @@
 #include <numeric>
 #include <optional>
 #include <ostream>
+#include <random>
 #include <sstream>
+#include <stdexcept>
 #include <streambuf>
 #include <unordered_map>
 #include <utility>
@@ -15,6 +17,7 @@
 #include <cln/integer_io.h>
 #include <cln/rational.h>
 
+#include "expr/syntax.hpp"
 #include "trig/modular_field.hpp"
 
 // How this works. The two sides are first compiled, once, into a
@@ -34,7 +37,9 @@ namespace dc::trig {
 namespace {
 
 namespace mod = modular;
+using expr::SyntaxNode;
 using GiNaC::ex;
+using Kind = SyntaxNode::Kind;
 
 constexpr int max_angle_depth = 32;
 constexpr std::size_t max_radicand_bits = 4096;
@@ -86,18 +91,14 @@ std::string describe(const ex& e) {
   return buffer.text();
 }
 
-[[noreturn]] void reject(const ex& where, const std::string& why) {
-  throw NotEvaluable{describe(where) + ": " + why};
-}
-
-cln::cl_RA rational_of(const GiNaC::numeric& number) {
-  return cln::the<cln::cl_RA>(number.to_cl_N());
+[[noreturn]] void reject(const expr::SyntaxNode& where, const std::string& why) {
+  throw NotEvaluable{describe(where.value) + ": " + why};
 }
 
 // ---------------------------------------------------------------------------
 // The compiled program
 
-enum class Op { rational, radical, symbol, pi, add, mul, power, sin, cos, tan };
+enum class Op { rational, radical, symbol, pi, add, mul, negate, power, sin, cos, tan };
 
 // Plain indices only, so that the node vector grows cheaply: operands and
 // exponents live in tables of the program.
@@ -161,8 +162,9 @@ struct LinearForm {
 
 class Compiler {
  public:
+  explicit Compiler(Budget* budget) : budget_(budget) {}
   /// Compiles `root` (sharing nodes with earlier calls) and returns its node.
-  std::size_t compile(const ex& root);
+  std::size_t compile(const expr::SyntaxTree& root);
 
   std::vector<Node> nodes;  // in an order where operands come first
   std::vector<std::size_t> operands;
@@ -171,187 +173,198 @@ class Compiler {
   std::vector<Radical> radicals;
   std::vector<Angle> angles;
   std::vector<SymbolInfo> symbols;
+  std::size_t written_nodes = 0;  ///< nodes read from a parsed text
 
  private:
-  std::size_t add_node(const GiNaC::basic* key, Node node);
-  Node leaf(const ex& e);
-  Node power_leaf(const ex& e);
-  std::size_t symbol_index(ex symbol);
-  std::size_t angle_index(const ex& argument, const ex& whole);
-  LinearForm linear(const ex& e, int depth, const ex& whole);
+  std::size_t add_node(const SyntaxNode* key, Node node);
+  Node leaf(const SyntaxNode& e);
+  Node radical(const SyntaxNode& whole, const cln::cl_RA& radicand, const cln::cl_I& k);
+  std::size_t symbol_index(const GiNaC::ex& symbol);
+  std::size_t angle_index(const SyntaxNode& function);
+  LinearForm linear(const SyntaxNode& e, int depth, const SyntaxNode& whole);
 
-  std::unordered_map<const GiNaC::basic*, std::size_t> node_of_;
-  std::unordered_map<const GiNaC::basic*, std::size_t> angle_of_;
-  std::map<ex, std::size_t, GiNaC::ex_is_less> symbol_of_;
-  // Every object whose address is a key above stays alive here, through
-  // handles that are never compared (see compile()): op() of a sum or product
-  // can return a fresh object, and a freed address could be reused by
-  // another one and hit a stale entry.
-  std::vector<ex> keep_alive_;
+  Budget* budget_;
+  std::unordered_map<const SyntaxNode*, std::size_t> node_of_;
+  std::map<std::string, std::size_t> symbol_of_;
 };
 
-std::size_t Compiler::compile(const ex& root) {
-  // The key of each node is taken from a handle when it is pushed, and never
-  // recomputed: GiNaC's ex::compare() (used by std::map<ex, ...> lookups)
-  // silently repoints one of two equal handles at the other's object, so an
-  // address read from a handle later may differ.
+// The exponent of a power: an exact rational read from the tree itself.
+std::optional<cln::cl_RA> constant_exponent(const SyntaxNode& e) {
+  return expr::rational_constant(e);
+}
+
+std::size_t Compiler::compile(const expr::SyntaxTree& root) {
   struct Frame {
-    ex e;
-    const GiNaC::basic* key;
-    std::vector<ex> operands;
+    const SyntaxNode* node;
     bool expanded = false;
   };
-  const auto key_of = [](const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); };
-  const GiNaC::basic* const root_key = key_of(root);
-  std::vector<Frame> stack;
-  stack.push_back(Frame{root, root_key, {}, false});
+  std::vector<Frame> stack{{root.get(), false}};
   while (!stack.empty()) {
-    const GiNaC::basic* const key = stack.back().key;
+    Frame& top = stack.back();
+    const SyntaxNode* const key = top.node;
     if (node_of_.contains(key)) {
       stack.pop_back();
       continue;
     }
-    if (stack.back().expanded) {
-      // Operands are compiled: look them up by the keys of the very handles
-      // pushed (op() of a sum may build a fresh object on every call).
-      Frame frame = std::move(stack.back());
-      stack.pop_back();
-      Node node;
-      if (GiNaC::is_a<GiNaC::power>(frame.e)) {
-        node.op = Op::power;
-        node.index = node_of_.at(key_of(frame.operands.front()));
-        node.count = exponents.size();
-        exponents.push_back(
-            cln::the<cln::cl_I>(GiNaC::ex_to<GiNaC::numeric>(frame.e.op(1)).to_cl_N()));
-      } else {
-        node.op = GiNaC::is_a<GiNaC::add>(frame.e) ? Op::add : Op::mul;
-        node.index = operands.size();
-        node.count = frame.operands.size();
-        for (const ex& operand : frame.operands) operands.push_back(node_of_.at(key_of(operand)));
+    // Only written nodes are charged: a tree read off GiNaC's form (built by
+    // the kernel, position 0) has a shape that changes from run to run, and
+    // the work charged must not.
+    if (budget_ != nullptr && key->position.line != 0) {
+      budget_->charge(1, "the modular check's compilation");
+      ++written_nodes;
+    }
+    // What this node needs compiled first.
+    std::vector<const SyntaxNode*> children;
+    const SyntaxNode& e = *key;
+    switch (e.kind) {
+      case Kind::sum:
+      case Kind::product:
+        for (const auto& o : e.operands) children.push_back(o.get());
+        break;
+      case Kind::negate:
+      case Kind::reciprocal:
+        children.push_back(e.operands.front().get());
+        break;
+      case Kind::power: {
+        const SyntaxNode& base = *e.operands[0];
+        const std::optional<cln::cl_RA> k = constant_exponent(*e.operands[1]);
+        if (!k) reject(e, "symbolic exponent");
+        if (cln::denominator(*k) == 1) {
+          // sqrt(b)^(2n) is b^n where b >= 0, the side's domain.
+          const bool even_power_of_root =
+              base.kind == Kind::sqrt && cln::evenp(cln::the<cln::cl_I>(*k));
+          children.push_back(even_power_of_root ? base.operands.front().get() : &base);
+        }
+        break;
       }
+      default:
+        break;
+    }
+    if (children.empty() || top.expanded) {
+      Node node;
+      switch (e.kind) {
+        case Kind::sum:
+        case Kind::product:
+          node.op = e.kind == Kind::sum ? Op::add : Op::mul;
+          node.index = operands.size();
+          node.count = children.size();
+          for (const SyntaxNode* c : children) operands.push_back(node_of_.at(c));
+          break;
+        case Kind::negate:
+          node.op = Op::negate;
+          node.index = node_of_.at(children.front());
+          break;
+        case Kind::reciprocal:
+          node.op = Op::power;
+          node.index = node_of_.at(children.front());
+          node.count = exponents.size();
+          exponents.emplace_back(-1);
+          break;
+        case Kind::power:
+          if (!children.empty()) {
+            cln::cl_I k = cln::the<cln::cl_I>(*constant_exponent(*e.operands[1]));
+            if (children.front() != e.operands[0].get()) k = cln::exquo(k, 2);
+            node.op = Op::power;
+            node.index = node_of_.at(children.front());
+            node.count = exponents.size();
+            exponents.push_back(k);
+            break;
+          }
+          node = leaf(e);
+          break;
+        default:
+          node = leaf(e);
+          break;
+      }
+      stack.pop_back();
       add_node(key, std::move(node));
       continue;
     }
-    // First visit. This handle has not been compared yet, so it still holds
-    // the object `key` names; keep that object alive.
-    keep_alive_.push_back(stack.back().e);
-    const ex e = stack.back().e;  // a copy: push_back below may reallocate
-    std::vector<ex> children;
-    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-      children.reserve(e.nops());
-      for (std::size_t i = 0; i < e.nops(); ++i) children.push_back(e.op(i));
-    } else if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
-               GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer()) {
-      children.push_back(e.op(0));
-    } else {
-      add_node(key, leaf(e));
-      stack.pop_back();
-      continue;
-    }
-    stack.back().expanded = true;
-    for (auto child = children.rbegin(); child != children.rend(); ++child) {
-      stack.push_back(Frame{*child, key_of(*child), {}, false});
-    }
-    // Moved last: the stack may have reallocated, so index afresh.
-    stack[stack.size() - children.size() - 1].operands = std::move(children);
+    top.expanded = true;
+    for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back({*c, false});
   }
-  return node_of_.at(root_key);
+  return node_of_.at(root.get());
 }
 
-std::size_t Compiler::add_node(const GiNaC::basic* key, Node node) {
+std::size_t Compiler::add_node(const SyntaxNode* key, Node node) {
   nodes.push_back(std::move(node));
   node_of_.emplace(key, nodes.size() - 1);
   return nodes.size() - 1;
 }
 
-Node Compiler::leaf(const ex& e) {
+Node Compiler::leaf(const SyntaxNode& e) {
   Node node;
-  if (GiNaC::is_a<GiNaC::numeric>(e)) {
-    const GiNaC::numeric& number = GiNaC::ex_to<GiNaC::numeric>(e);
-    if (!number.is_rational()) {
-      reject(e, number.is_real() ? "floating-point number; only exact rationals are supported"
-                                 : "complex number; the identity is over the reals");
+  switch (e.kind) {
+    case Kind::number:
+      node.op = Op::rational;
+      node.index = rationals.size();
+      rationals.push_back(e.number);
+      return node;
+    case Kind::symbol:
+      node.op = Op::symbol;
+      node.index = symbol_index(e.symbol);
+      return node;
+    case Kind::pi:
+      node.op = Op::pi;
+      return node;
+    case Kind::sin:
+    case Kind::cos:
+    case Kind::tan:
+      node.op = e.kind == Kind::sin ? Op::sin : e.kind == Kind::cos ? Op::cos : Op::tan;
+      node.index = angle_index(e);
+      return node;
+    case Kind::sqrt: {
+      const std::optional<cln::cl_RA> radicand = expr::rational_constant(*e.operands.front());
+      if (!radicand) reject(e, "square root of a non-constant");
+      return radical(e, *radicand, 1);
     }
-    node.op = Op::rational;
-    node.index = rationals.size();
-    rationals.push_back(rational_of(number));
-  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    node.op = Op::symbol;
-    node.index = symbol_index(e);
-  } else if (GiNaC::is_a<GiNaC::constant>(e)) {
-    if (!e.is_equal(GiNaC::Pi)) reject(e, "constant other than Pi");
-    node.op = Op::pi;
-  } else if (GiNaC::is_a<GiNaC::power>(e)) {
-    node = power_leaf(e);
-  } else if (GiNaC::is_a<GiNaC::function>(e)) {
-    if (is_ex_the_function(e, GiNaC::sin)) {
-      node.op = Op::sin;
-    } else if (is_ex_the_function(e, GiNaC::cos)) {
-      node.op = Op::cos;
-    } else if (is_ex_the_function(e, GiNaC::tan)) {
-      node.op = Op::tan;
-    } else {
-      reject(e, "function other than sin, cos, tan");
+    case Kind::power: {
+      // A fractional exponent: only a constant's square root, b^(k/2).
+      const cln::cl_RA k_halves = *constant_exponent(*e.operands[1]);
+      if (cln::denominator(k_halves) != 2) {
+        reject(e,
+               "fractional exponent other than a half-integer (only square roots are supported)");
+      }
+      const std::optional<cln::cl_RA> base = expr::rational_constant(*e.operands[0]);
+      if (!base) reject(e, "square root of a non-constant");
+      return radical(e, *base, cln::numerator(k_halves));
     }
-    node.index = angle_index(e.op(0), e);
-  } else {
-    reject(e, "not a sum, product, power, number, symbol, Pi, sin, cos or tan");
+    default:
+      reject(e, "not an expression the modular check evaluates");
   }
-  return node;
 }
 
-// A power whose exponent is not an integer: only sqrt of a positive rational
-// to an odd power, b^(k/2).
-Node Compiler::power_leaf(const ex& e) {
-  const ex base = e.op(0);
-  const ex exponent = e.op(1);
-  if (!GiNaC::is_a<GiNaC::numeric>(exponent)) reject(e, "symbolic exponent");
-  const GiNaC::numeric& exponent_number = GiNaC::ex_to<GiNaC::numeric>(exponent);
-  if (!exponent_number.is_rational()) reject(e, "exponent is not an exact rational");
-  const cln::cl_RA k_halves = rational_of(exponent_number);
-  if (cln::denominator(k_halves) != 2) {
-    reject(e, "fractional exponent other than a half-integer (only square roots are supported)");
-  }
-  if (!GiNaC::is_a<GiNaC::numeric>(base)) reject(e, "square root of a non-constant");
-  const GiNaC::numeric& base_number = GiNaC::ex_to<GiNaC::numeric>(base);
-  if (!base_number.is_rational()) {
-    reject(e, "square root of a number that is not an exact rational");
-  }
-  const cln::cl_RA radicand = rational_of(base_number);
-  if (!cln::plusp(radicand)) reject(e, "square root of a negative number");
+Node Compiler::radical(const SyntaxNode& whole, const cln::cl_RA& radicand, const cln::cl_I& k) {
+  if (!cln::plusp(radicand)) reject(whole, "square root of a negative number");
   const cln::cl_I product = cln::numerator(radicand) * cln::denominator(radicand);
-  if (cln::integer_length(product) > max_radicand_bits) reject(e, "radicand too large");
+  if (cln::integer_length(product) > max_radicand_bits) reject(whole, "radicand too large");
   std::optional<std::vector<mod::PrimePower>> factors = mod::factor_by_trial_division(product);
-  if (!factors) reject(e, "radicand has a large factor that trial division cannot split");
+  if (!factors) reject(whole, "radicand has a large factor that trial division cannot split");
   Node node;
   node.op = Op::radical;
   node.index = radicals.size();
-  radicals.push_back(
-      Radical{std::move(*factors), cln::denominator(radicand), cln::numerator(k_halves)});
+  radicals.push_back(Radical{std::move(*factors), cln::denominator(radicand), k});
   return node;
 }
 
-// By value: the map's comparisons may repoint the handle they are given.
-std::size_t Compiler::symbol_index(ex symbol) {
-  const auto [entry, inserted] = symbol_of_.emplace(symbol, symbols.size());
-  if (inserted) symbols.push_back(SymbolInfo{GiNaC::ex_to<GiNaC::symbol>(symbol).get_name()});
+std::size_t Compiler::symbol_index(const GiNaC::ex& symbol) {
+  const std::string name = GiNaC::ex_to<GiNaC::symbol>(symbol).get_name();
+  const auto [entry, inserted] = symbol_of_.emplace(name, symbols.size());
+  if (inserted) symbols.push_back(SymbolInfo{name});
   return entry->second;
 }
 
-std::size_t Compiler::angle_index(const ex& argument, const ex& whole) {
-  const GiNaC::basic* key = &GiNaC::ex_to<GiNaC::basic>(argument);
-  if (const auto found = angle_of_.find(key); found != angle_of_.end()) return found->second;
-  keep_alive_.push_back(argument);
-
-  const LinearForm form = linear(argument, 0, whole);
+std::size_t Compiler::angle_index(const SyntaxNode& function) {
+  const SyntaxNode& argument = *function.operands.front();
+  const LinearForm form = linear(argument, 0, function);
   if (!cln::zerop(form.constant)) {
-    reject(whole, "the angle has a constant term " + describe(GiNaC::numeric(form.constant)) +
-                      " in radians, not a rational multiple of Pi");
+    reject(function, "the angle has a constant term " + describe(GiNaC::numeric(form.constant)) +
+                         " in radians, not a rational multiple of Pi");
   }
   const cln::cl_RA twelfths = form.pi * 12;
   if (cln::denominator(twelfths) != 1) {
-    reject(whole, "constant angle " + describe(GiNaC::numeric(form.pi) * GiNaC::Pi) +
-                      " is not a multiple of pi/12");
+    reject(function, "constant angle " + describe(GiNaC::numeric(form.pi) * GiNaC::Pi) +
+                         " is not a multiple of pi/12");
   }
   Angle angle;
   angle.twelfths_of_pi = cln::numerator(twelfths);
@@ -362,38 +375,54 @@ std::size_t Compiler::angle_index(const ex& argument, const ex& whole) {
     info.angle_multiplier = cln::lcm(info.angle_multiplier, cln::denominator(coefficient));
   }
   angles.push_back(std::move(angle));
-  angle_of_.emplace(key, angles.size() - 1);
   return angles.size() - 1;
 }
 
-LinearForm Compiler::linear(const ex& e, int depth, const ex& whole) {
+LinearForm Compiler::linear(const SyntaxNode& e, int depth, const SyntaxNode& whole) {
   if (depth > max_angle_depth) reject(whole, "angle nested too deeply");
+  if (budget_ != nullptr && e.position.line != 0)
+    budget_->charge(1, "the modular check's compilation");
   LinearForm form;
-  if (GiNaC::is_a<GiNaC::numeric>(e)) {
-    const GiNaC::numeric& number = GiNaC::ex_to<GiNaC::numeric>(e);
-    if (!number.is_rational()) reject(whole, "angle has a coefficient that is not exact rational");
-    form.constant = rational_of(number);
-  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    form.coefficients.emplace(symbol_index(e), cln::cl_RA(1));
-  } else if (GiNaC::is_a<GiNaC::constant>(e) && e.is_equal(GiNaC::Pi)) {
-    form.pi = 1;
-  } else if (GiNaC::is_a<GiNaC::add>(e)) {
-    for (std::size_t i = 0; i < e.nops(); ++i) form.add(linear(e.op(i), depth + 1, whole));
-  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
-    form.constant = 1;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      LinearForm factor = linear(e.op(i), depth + 1, whole);
-      if (factor.is_constant()) {
-        form.scale(factor.constant);
-      } else if (form.is_constant()) {
-        factor.scale(form.constant);
-        form = std::move(factor);
-      } else {
-        reject(whole, "angle is not rational-linear in the symbols");
-      }
+  switch (e.kind) {
+    case Kind::number:
+      form.constant = e.number;
+      return form;
+    case Kind::symbol:
+      form.coefficients.emplace(symbol_index(e.symbol), cln::cl_RA(1));
+      return form;
+    case Kind::pi:
+      form.pi = 1;
+      return form;
+    case Kind::sum:
+      for (const auto& o : e.operands) form.add(linear(*o, depth + 1, whole));
+      return form;
+    case Kind::negate:
+      form = linear(*e.operands.front(), depth + 1, whole);
+      form.scale(-1);
+      return form;
+    case Kind::product:
+    case Kind::reciprocal:
+    case Kind::power:
+      break;
+    default:
+      reject(whole, "angle is not a rational-linear combination of symbols and Pi");
+  }
+  if (const std::optional<cln::cl_RA> c = expr::rational_constant(e)) {
+    form.constant = *c;
+    return form;
+  }
+  if (e.kind != Kind::product) reject(whole, "angle is not rational-linear in the symbols");
+  form.constant = 1;
+  for (const auto& o : e.operands) {
+    LinearForm factor = linear(*o, depth + 1, whole);
+    if (factor.is_constant()) {
+      form.scale(factor.constant);
+    } else if (form.is_constant()) {
+      factor.scale(form.constant);
+      form = std::move(factor);
+    } else {
+      reject(whole, "angle is not rational-linear in the symbols");
     }
-  } else {
-    reject(whole, "angle is not a rational-linear combination of symbols and Pi");
   }
   return form;
 }
@@ -487,6 +516,9 @@ std::optional<std::vector<cln::cl_MI>> Evaluator::run(const PointValues& point) 
         value[n] = product;
         break;
       }
+      case Op::negate:
+        value[n] = -value[node.index];
+        break;
       case Op::power: {
         const std::optional<cln::cl_MI> result =
             field_.power(value[node.index], program_.exponents[node.count]);
@@ -518,6 +550,34 @@ std::optional<std::vector<cln::cl_MI>> Evaluator::run(const PointValues& point) 
   return value;
 }
 
+// One random seed per process: the input cannot know it, so one prime per
+// run bounds a false identity's survival by (d/p)^k for every check alike
+// (docs/architecture.md, "The second check").
+std::uint64_t run_seed() {
+  static const std::uint64_t seed = [] {
+    std::random_device device;
+    return (std::uint64_t{device()} << 32) ^ device();
+  }();
+  return seed;
+}
+
+// The run's prime, in which 2 and 3 have square roots (for multiples of
+// 15 degrees), chosen once; an identity whose radicands have no square root
+// modulo it draws a prime of its own.
+std::optional<cln::cl_I> prime_for(const std::vector<cln::cl_I>& needed,
+                                   mod::DeterministicRng& rng) {
+  static const std::optional<cln::cl_I> shared = [] {
+    mod::DeterministicRng own(run_seed() ^ 0x9e3779b97f4a7c15ULL);
+    const std::vector<cln::cl_I> base{2, 3};
+    return mod::choose_prime(own, base, prime_min_bits);
+  }();
+  if (shared) {
+    const mod::Field field(*shared);
+    if (mod::SquareRoots::create(field, needed)) return shared;
+  }
+  return mod::choose_prime(rng, needed, prime_min_bits);
+}
+
 ModularCheck not_evaluable(ModularCheck result, std::string reason) {
   result.outcome = ModularCheck::Outcome::not_evaluable;
   result.detail = std::move(reason);
@@ -526,12 +586,12 @@ ModularCheck not_evaluable(ModularCheck result, std::string reason) {
 
 }  // namespace
 
-ModularCheck modular_check(const GiNaC::ex& lhs, const GiNaC::ex& rhs, std::uint64_t seed,
-                           int points) {
+ModularCheck modular_check(const expr::SyntaxTree& lhs, const expr::SyntaxTree& rhs,
+                           std::uint64_t seed, int points, Budget* budget) {
   ModularCheck result;
   if (points < 1) return not_evaluable(result, "the number of points must be positive");
 
-  Compiler program;
+  Compiler program(budget);
   std::size_t lhs_node = 0;
   std::size_t rhs_node = 0;
   try {
@@ -559,8 +619,8 @@ ModularCheck modular_check(const GiNaC::ex& lhs, const GiNaC::ex& rhs, std::uint
             [](const cln::cl_I& a, const cln::cl_I& b) { return a < b; });
   needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
 
-  mod::DeterministicRng rng(seed);
-  const std::optional<cln::cl_I> prime = mod::choose_prime(rng, needed, prime_min_bits);
+  mod::DeterministicRng rng(seed ^ run_seed());
+  const std::optional<cln::cl_I> prime = prime_for(needed, rng);
   if (!prime) {
     return not_evaluable(result,
                          "no prime found for which all radicands have square roots (their "
@@ -568,6 +628,7 @@ ModularCheck modular_check(const GiNaC::ex& lhs, const GiNaC::ex& rhs, std::uint
   }
   const mod::Field field(*prime);
   result.prime_bits = field.bits();
+  result.prime = *prime;
   const std::optional<mod::SquareRoots> roots = mod::SquareRoots::create(field, needed);
   if (!roots) return not_evaluable(result, "a radicand's prime factor has no square root mod p");
 
@@ -620,6 +681,7 @@ ModularCheck modular_check(const GiNaC::ex& lhs, const GiNaC::ex& rhs, std::uint
   point.base.resize(program.symbols.size());
   while (result.points < points && attempts < max_attempts) {
     ++attempts;
+    if (budget != nullptr) budget->charge(program.written_nodes + 1, "the modular check");
     // Every symbol draws a value and a t, used or not, so that what one
     // symbol gets does not depend on how the others occur.
     point.pi = field.random_element(rng);
@@ -638,11 +700,14 @@ ModularCheck modular_check(const GiNaC::ex& lhs, const GiNaC::ex& rhs, std::uint
     ++result.points;
     const cln::cl_MI difference = (*values)[lhs_node] - (*values)[rhs_node];
     if (!cln::zerop(difference)) {
-      std::ostringstream detail;
-      detail << "lhs - rhs = " << field.representative(difference) << " mod p at point "
-             << result.points << " (p = " << field.prime() << ", " << field.bits() << " bits)";
+      // The value and the prime differ from run to run: not in the message.
       result.outcome = ModularCheck::Outcome::nonzero;
-      result.detail = detail.str();
+      result.detail = "lhs - rhs is nonzero mod p at the " + std::to_string(result.points) +
+                      (result.points == 1   ? "st"
+                       : result.points == 2 ? "nd"
+                       : result.points == 3 ? "rd"
+                                            : "th") +
+                      " random point";
       return result;
     }
   }
@@ -659,6 +724,19 @@ ModularCheck modular_check(const GiNaC::ex& lhs, const GiNaC::ex& rhs, std::uint
   }
   result.outcome = ModularCheck::Outcome::zero_at_all_points;
   return result;
+}
+
+ModularCheck modular_check(const GiNaC::ex& lhs, const GiNaC::ex& rhs, std::uint64_t seed,
+                           int points, Budget* budget) {
+  ModularCheck result;
+  expr::SyntaxTree left, right;
+  try {
+    left = expr::syntax_of(lhs);
+    right = expr::syntax_of(rhs);
+  } catch (const std::invalid_argument& e) {
+    return not_evaluable(result, e.what());
+  }
+  return modular_check(left, right, seed, points, budget);
 }
 
 }  // namespace dc::trig

@@ -1,14 +1,17 @@
 #pragma once
 // Independent cross-check of an identity by evaluation in Z/pZ (DESIGN.md §4).
 // With t = tan(u/2): cos u = (1 - t^2)/(1 + t^2), sin u = 2t/(1 + t^2), at
-// random t. This path shares no code with the normal form: it reads the GiNaC
-// expression itself.
+// random t. This path shares no code with the normal form, and reads the
+// tree of what was written (expr/syntax.hpp), never GiNaC's evaluated form.
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include <ginac/ginac.h>
+#include <cln/integer.h>
+
+#include "expr/syntax.hpp"
+#include "trig/budget.hpp"
 
 namespace dc::trig {
 
@@ -21,15 +24,26 @@ struct ModularCheck {
   Outcome outcome = Outcome::not_evaluable;
   int points = 0;              ///< points at which both sides were defined
   std::size_t prime_bits = 0;  ///< bit length of the prime p
+  cln::cl_I prime = 0;         ///< p itself: random, the same for a run's checks but for radicands
+                               ///< that have no square root mod the run's prime
   std::string detail;          ///< why not evaluable, or the nonzero point
 };
 
-/// Evaluates lhs - rhs at `points` random points modulo a random prime chosen
-/// from `seed` (deterministic: same seed, same points). Points where a
-/// denominator vanishes are skipped and replaced. A nonzero value proves the
-/// identity false; zero at k points makes a false identity of degree d
-/// survive with probability at most (d/p)^k.
+/// Evaluates lhs - rhs at `points` random points modulo the run's random
+/// prime (chosen once per process; see prime_for), the points drawn from
+/// `seed` and the run's seed. Points where a written divisor vanishes are
+/// skipped and replaced; sqrt(b)^(2n) is read as b^n, its value where b >= 0.
+/// A nonzero value proves the identity false; zero at k points makes a false
+/// identity of degree d survive with probability at most (d/p)^k. Each
+/// point is charged to `budget` when given (BudgetExceeded propagates).
+[[nodiscard]] ModularCheck modular_check(const expr::SyntaxTree& lhs, const expr::SyntaxTree& rhs,
+                                         std::uint64_t seed, int points = 4,
+                                         Budget* budget = nullptr);
+
+/// modular_check() of expressions the kernel built itself, read off their
+/// GiNaC form (expr::syntax_of): for tests and for computed expressions.
 [[nodiscard]] ModularCheck modular_check(const GiNaC::ex& lhs, const GiNaC::ex& rhs,
-                                         std::uint64_t seed, int points = 4);
+                                         std::uint64_t seed, int points = 4,
+                                         Budget* budget = nullptr);
 
 }  // namespace dc::trig

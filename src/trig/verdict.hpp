@@ -27,6 +27,7 @@ enum class UnprovedCause {
   outside_fragment,    ///< the input is outside what the kernel decides
   work_budget,         ///< the normal form ran out of its work budget
   cross_check_failed,  ///< the modular cross-check could not run
+  undefined,           ///< a side is undefined everywhere (or nowhere shown defined)
 };
 
 /// One angle of a counterexample point.
@@ -58,8 +59,13 @@ class [[nodiscard]] IdentityVerdict {
   [[nodiscard]] const std::optional<Counterexample>& counterexample() const {
     return counterexample_;
   }
-  /// Divisors that must be nonzero for the identity to be defined.
+  /// Divisors that must be nonzero for the identity to be defined, as
+  /// written (a divisor GiNaC cancelled stays one).
   [[nodiscard]] const std::vector<GiNaC::ex>& side_conditions() const { return side_conditions_; }
+  /// Radicands that must be >= 0 for the sides to be real.
+  [[nodiscard]] const std::vector<GiNaC::ex>& radicand_conditions() const {
+    return radicand_conditions_;
+  }
   /// Normal forms of both sides and of lhs - rhs, when they were computed.
   [[nodiscard]] const std::optional<NormalForm>& left_normal_form() const { return left_; }
   [[nodiscard]] const std::optional<NormalForm>& right_normal_form() const { return right_; }
@@ -74,6 +80,7 @@ class [[nodiscard]] IdentityVerdict {
   std::string reason_;
   std::optional<Counterexample> counterexample_;
   std::vector<GiNaC::ex> side_conditions_;
+  std::vector<GiNaC::ex> radicand_conditions_;
   std::optional<NormalForm> left_;
   std::optional<NormalForm> right_;
   std::optional<GiNaC::ex> difference_;
