@@ -33,3 +33,19 @@ endforeach()
 
 # The committed report/ must be what the code generates (DESIGN.md §8).
 add_test(NAME ReportIsCurrent COMMAND derivcheck report --check WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# derivcheck's prove verdicts judged by independent 80-digit numerics
+# (scripts/differential, docs/differential-testing.md): the regression
+# identities of tests/differential_cases.txt, then seeded random identities.
+# Fails on any wrong verdict, bad counterexample, lost side condition, crash or
+# timeout. The Debian python3 with python3-mpmath, as scripts/setup installs.
+if(DERIVCHECK_SANITIZE)
+  set(differential_count 40)
+else()
+  set(differential_count 200)
+endif()
+add_test(NAME differential_short
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/differential
+                 --binary $<TARGET_FILE:derivcheck> --count ${differential_count} --seed 13
+                 --jobs 2 --timeout 60 --cases ${CMAKE_CURRENT_SOURCE_DIR}/differential_cases.txt)
+set_tests_properties(differential_short PROPERTIES TIMEOUT 300)
