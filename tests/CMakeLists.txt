@@ -49,3 +49,5 @@ add_test(NAME differential_short
                  --binary $<TARGET_FILE:derivcheck> --count ${differential_count} --seed 13
                  --jobs 2 --timeout 60 --cases ${CMAKE_CURRENT_SOURCE_DIR}/differential_cases.txt)
 set_tests_properties(differential_short PROPERTIES TIMEOUT 300)
+# The tester's judge on hand-written answers: it sees each kind of wrong one.
+add_test(NAME differential_oracle COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/differential_oracle_test.py)
