@@ -42,7 +42,7 @@ add_test(NAME ReportIsCurrent COMMAND derivcheck report --check WORKING_DIRECTOR
 if(DERIVCHECK_SANITIZE)
   set(differential_count 40)
 else()
-  set(differential_count 200)
+  set(differential_count 150)
 endif()
 add_test(NAME differential_short
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/differential

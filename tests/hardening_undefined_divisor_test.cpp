@@ -119,8 +119,9 @@ std::string random_expression(Random& random) {
   const int terms = uniform(random, 1, 3);
   for (int i = 0; i < terms; ++i) {
     if (i > 0) e += uniform(random, 0, 1) == 0 ? " + " : " - ";
-    e += std::to_string(uniform(random, 1, 5)) + "*" + pick(random, std::vector<std::string>{"sin", "cos"}) +
-         random_angle(random);
+    const int coefficient = uniform(random, 1, 5);
+    if (coefficient > 1) e += std::to_string(coefficient) + "*";
+    e += pick(random, std::vector<std::string>{"sin", "cos"}) + random_angle(random);
     if (uniform(random, 0, 2) == 0) e += "^" + std::to_string(uniform(random, 2, 3));
     if (uniform(random, 0, 3) == 0) e += "*tan" + random_angle(random);
     if (uniform(random, 0, 4) == 0) e += "/(2 + cos" + random_angle(random) + ")";
@@ -194,9 +195,9 @@ TEST(HardeningUndefinedDivisor, AnIdentityThatDividesByZeroEverywhereIsNeverProv
       const RunResult r = run_derivcheck({"prove", id.lhs, id.rhs});
       const bool is_proved = first_line(r.out).rfind("PROVED", 0) == 0;
       proved += is_proved ? 1 : 0;
-      EXPECT_FALSE(is_proved) << "seed " << seed << ": " << id.lhs << " = " << id.rhs << "\n"
-                              << r.out;
-      EXPECT_EQ(r.exit_code, 1) << id.lhs << " = " << id.rhs << "\n" << r.out << r.err;
+      // The first line only: the normal forms after it can be pages long.
+      EXPECT_FALSE(is_proved) << "seed " << seed << ": " << first_line(r.out);
+      EXPECT_EQ(r.exit_code, 1) << first_line(r.out) << r.err;
     }
   }
   RecordProperty("proved", proved);
