@@ -93,6 +93,11 @@ class Judge(unittest.TestCase):
         exact["counterexample_exact"] = {"x": "2*atan(1)"}  # 90 degrees: the sides differ, the values do not fit
         self.assertEqual(kinds("sin(x)", "cos(x)", exact), ["bad_counterexample"])
 
+    def test_a_verdict_that_says_undefined_is_right_only_for_an_undefined_side(self):
+        zero_over_zero = "(sin(x)^2+cos(x)^2-1)/(sin(x)^2+cos(x)^2-1)"
+        self.assertEqual(kinds(zero_over_zero, "1", {"verdict": "UNDEFINED"}), [])
+        self.assertEqual(kinds("sin(x)", "1", {"verdict": "UNDEFINED"}), ["wrong_verdict"])
+
     def test_exit_codes(self):
         self.assertEqual(kinds("sin(x)", "cos(x)", refuted(*SIN_COS_AT_30), exit_code=0), ["exit_code"])
         self.assertEqual(kinds("1", "1", proved(), exit_code=1), ["exit_code"])

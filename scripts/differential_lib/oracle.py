@@ -175,7 +175,9 @@ def undefined_everywhere(lhs_text, rhs_text, rng):
 
 
 def judge(lhs_text, rhs_text, exit_code, stdout, rng):
-    """Findings (kind, why) for one answer of derivcheck, and its verdict."""
+    """The verdict of one answer of derivcheck, and the findings (kind, why)
+    about it. A verdict that says "undefined" (should one appear) is right
+    exactly when a side is undefined everywhere."""
     lhs, rhs = parse(lhs_text), parse(rhs_text)
     names = sorted(symbols_of(lhs) | symbols_of(rhs))
     try:
@@ -184,14 +186,17 @@ def judge(lhs_text, rhs_text, exit_code, stdout, rng):
     except (ValueError, KeyError, TypeError):
         return None, [("bad_output", f"exit {exit_code}, output is not the JSON answer: {stdout[:300]!r}")]
     findings = []
+    says_undefined = isinstance(verdict, str) and "UNDEFINED" in verdict.upper()
     expected_exit = 0 if verdict == "PROVED" else 1
-    if verdict not in ("PROVED", "REFUTED", "UNPROVED"):
+    if verdict not in ("PROVED", "REFUTED", "UNPROVED") and not says_undefined:
         findings.append(("bad_output", f"unknown verdict {verdict!r}"))
     elif exit_code != expected_exit:
         findings.append(("exit_code", f"{verdict} with exit {exit_code}"))
     sampled = Sampled(lhs, rhs, names, rng)
     undefined = [f"the {side} side is undefined at every sampled point ({why})"
                  for side, why in sampled.undefined.items() if why]
+    if says_undefined and not undefined:
+        findings.append(("wrong_verdict", f"{verdict}, but both sides have values at random points"))
     if verdict == "PROVED":
         if undefined:
             findings.append(("wrong_verdict", "PROVED, but " + "; ".join(undefined)))
