@@ -2,16 +2,21 @@ find_package(GTest REQUIRED)
 find_package(tinyxml2 REQUIRED)
 include(GoogleTest)
 
+# Test-only: the one definition of the decider's fault hook (src/trig/fault_seam.hpp).
+add_library(dc_fault_injection STATIC support/fault_injection.cpp)
+target_include_directories(dc_fault_injection PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dc_fault_injection PUBLIC dc_trig PRIVATE dc_warnings)
+
 # Test-only binary: the real command line with a deliberately wrong normal
 # form, to show that a disagreement with the modular check is exit 70.
 add_executable(derivcheck_fault_injected support/fault_injected_main.cpp)
-target_link_libraries(derivcheck_fault_injected PRIVATE dc_cli dc_warnings)
+target_link_libraries(derivcheck_fault_injected PRIVATE dc_cli dc_fault_injection dc_warnings)
 
 # Helpers every test program links, compiled once (they include GiNaC's
 # headers, which dominate compile time, most of all under the sanitizers).
 add_library(dc_test_support STATIC support/test_support.cpp support/derivation_mutants.cpp)
 target_include_directories(dc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dc_test_support PUBLIC dc_cli dc_kernel dc_derivation dc_report GTest::gtest
+target_link_libraries(dc_test_support PUBLIC dc_cli dc_kernel dc_derivation dc_report dc_fault_injection GTest::gtest
                       PRIVATE dc_warnings)
 set(test_paths
   DERIVCHECK_BINARY="$<TARGET_FILE:derivcheck>"
@@ -33,3 +38,29 @@ endforeach()
 
 # The committed report/ must be what the code generates (DESIGN.md §8).
 add_test(NAME ReportIsCurrent COMMAND derivcheck report --check WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The shipped binary has no definition of the fault hook, so nothing can
+# inject a fault into it; the fault-injected binary shows the check can fail.
+add_test(NAME ProductionBinaryCannotInjectFaults
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DPRODUCTION=$<TARGET_FILE:derivcheck>
+                 -DFAULT_INJECTED=$<TARGET_FILE:derivcheck_fault_injected>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/no_fault_hook_in_production.cmake)
+
+# The kernel's internal headers (its result maker above all) cannot be
+# included by the layers above it, nor trig's converter by the kernel.
+foreach(case IN ITEMS "kernel;result_maker;dc_report;kernel/check.hpp"
+                      "trig;converter;dc_kernel;trig/decide.hpp")
+  list(GET case 0 layer)
+  list(GET case 1 header)
+  list(GET case 2 outside)
+  list(GET case 3 public_header)
+  add_test(NAME ${layer}_internal_header_${header}_is_not_includable_from_${outside}
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                   "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:${outside},INCLUDE_DIRECTORIES>,|>"
+                   -DHEADER=${layer}/${header}.hpp
+                   -DPATH_UNDER_SRC=${layer}/internal/${layer}/${header}.hpp
+                   -DPUBLIC_HEADER=${public_header}
+                   "-DGUARD_MESSAGE=a ${layer}-internal header: only src/${layer} includes it"
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/internal_headers/${layer}_${header}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/internal_headers_not_includable.cmake)
+endforeach()

@@ -82,6 +82,32 @@ TEST(KernelCheck, TheOtherTwoMethodsAreProvedAndAllThreeAgree) {
   }
 }
 
+// The bug: the overall verdict of a verification was made outside the kernel,
+// and one that checked nothing was PROVED (exit 0).
+TEST(KernelCheck, AVerificationOfNothingIsUnprovedNotProved) {
+  const OverallVerdict nothing = overall_verdict({}, {}, 0);
+  EXPECT_EQ(nothing.verdict(), Verdict::unproved);
+  EXPECT_FALSE(nothing.proved());
+}
+
+TEST(KernelCheck, TheOverallVerdictCombinesDerivationsComparisonsAndUncheckedFiles) {
+  const CheckedDerivation s = check_file(spherical);
+  const CheckedDerivation p = check_file(products);
+  const auto comparisons = compare_methods({&s, &p});
+  EXPECT_TRUE(overall_verdict({&s, &p}, comparisons, 0).proved());
+  EXPECT_EQ(overall_verdict({&s, &p}, comparisons, 1).verdict(), Verdict::unproved);
+  const CheckedDerivation wrong = check_file("tests/corpus/fail/side-outside-range.toml");
+  ASSERT_EQ(wrong.verdict(), Verdict::refuted);
+  EXPECT_EQ(overall_verdict({&s, &wrong, &p}, comparisons, 1).verdict(), Verdict::refuted);
+}
+
+// A derivation's setup claims carry their own combined verdict.
+TEST(KernelCheck, TheSetupVerdictCombinesTheSetupClaims) {
+  const CheckedDerivation s = check_file(spherical);
+  ASSERT_FALSE(s.setup().empty());
+  EXPECT_EQ(s.setup_verdict(), Verdict::proved);
+}
+
 // A derivation of another convention is compared only with its own kind: the
 // z-x-z entries differ from omega-phi-kappa's, and must not be called REFUTED.
 TEST(KernelCheck, MethodsAreComparedOnlyWithinOneConvention) {

@@ -202,9 +202,8 @@ TEST(JsonWriter, KeysComeInTheContractsOrder) {
   EXPECT_EQ(keys, (std::vector<std::string>{"derivations", "comparisons", "errors", "verdict"}));
   keys.clear();
   for (const auto& [key, value] : j["derivations"][0].items()) keys.push_back(key);
-  EXPECT_EQ(keys,
-            (std::vector<std::string>{"file", "title", "method", "verdict", "setup", "steps",
-                                      "work_units"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"file", "title", "method", "verdict", "setup", "steps",
+                                            "work_units"}));
   keys.clear();
   for (const auto& [key, value] : j["derivations"][0]["steps"][0].items()) keys.push_back(key);
   EXPECT_EQ(keys, (std::vector<std::string>{"id", "equation", "target", "verdict", "result",
@@ -556,15 +555,22 @@ TEST(ReportWriters, CheckingAgainInOneProcessGivesTheSameBytes) {
   EXPECT_EQ(text_of(wrong_report().report, true), text_of(wrong_again, true));
 }
 
+// The bug: a verification that checked nothing was PROVED (exit 0).
+TEST(ReportWriters, EmptyVerificationIsUnprovedNotProved) {
+  const VerificationReport nothing;
+  EXPECT_EQ(report::overall_verdict(nothing).verdict(), kernel::Verdict::unproved);
+  EXPECT_FALSE(report::overall_verdict(nothing).proved());
+  EXPECT_TRUE(report::overall_verdict(true_report()).proved());
+}
+
 TEST(ReportWriters, OverallVerdictCountsLoadFailures) {
   VerificationReport r;
-  EXPECT_EQ(report::overall_verdict(r), kernel::Verdict::proved);
   r.load_failures.push_back({"x.toml", {"x.toml:1:1: error: cannot read"}});
-  EXPECT_EQ(report::overall_verdict(r), kernel::Verdict::unproved);
+  EXPECT_EQ(report::overall_verdict(r).verdict(), kernel::Verdict::unproved);
   EXPECT_EQ(report::summary_line(r),
             "summary: 0 derivations, 0 steps, 0 claims: 0 proved, 0 refuted, 0 unproved; 1 file "
             "not loaded");
-  EXPECT_EQ(report::overall_verdict(wrong_report().report), kernel::Verdict::refuted);
+  EXPECT_EQ(report::overall_verdict(wrong_report().report).verdict(), kernel::Verdict::refuted);
 }
 
 // ---- helpers ----------------------------------------------------------------

@@ -7,9 +7,9 @@
 
 #include "expr/parser.hpp"
 #include "expr/printer.hpp"
+#include "support/fault_injection.hpp"
 #include "trig/decide.hpp"
 #include "trig/internal_error.hpp"
-#include "trig/testing_hooks.hpp"
 
 namespace dc::trig {
 namespace {

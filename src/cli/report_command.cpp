@@ -32,7 +32,7 @@ int run_report(const ReportOptions& o, Streams streams) {
     streams.err << "derivcheck report: not written: a derivation file could not be read\n";
     return exit_bad_input;
   }
-  const bool proved = report::overall_verdict(checked) == kernel::Verdict::proved;
+  const bool proved = report::overall_verdict(checked).proved();
   report::ReportFiles files = report::generate_report(checked);
   const std::size_t generated = files.size();
   if (o.check) {

@@ -47,7 +47,7 @@ int run_verify(const VerifyOptions& o, Streams streams) {
   const report::VerificationReport report = check_paths(o.paths, o.limits, streams.err);
   write(o, report, streams.out);
   if (!report.load_failures.empty()) return exit_bad_input;
-  return report::overall_verdict(report) == kernel::Verdict::proved ? exit_ok : exit_failed;
+  return report::overall_verdict(report).proved() ? exit_ok : exit_failed;
 }
 
 }  // namespace

@@ -99,6 +99,12 @@ void compare_group(const std::string& matrix,
 
 }  // namespace
 
+OverallVerdict overall_verdict(const std::vector<const CheckedDerivation*>& derivations,
+                               const std::vector<Comparison>& comparisons,
+                               std::size_t files_not_checked) {
+  return detail::ResultMaker::overall(derivations, comparisons, files_not_checked);
+}
+
 std::vector<Comparison> compare_methods(const std::vector<const CheckedDerivation*>& derivations,
                                         const CheckOptions& options) {
   // Groups in order of first appearance, so output follows the files' order.

@@ -3,9 +3,10 @@
 // claim, step and derivation verdicts (DESIGN.md §3).
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,12 @@ struct CheckOptions {
 /// those that declare none form one group.
 [[nodiscard]] std::vector<Comparison> compare_methods(
     const std::vector<const CheckedDerivation*>& derivations, const CheckOptions& options = {});
+
+/// The verdict of a whole verification: the derivations checked, the
+/// comparisons of their methods, and how many files given were not checked
+/// (they failed to load). UNPROVED when nothing was checked.
+[[nodiscard]] OverallVerdict overall_verdict(
+    const std::vector<const CheckedDerivation*>& derivations,
+    const std::vector<Comparison>& comparisons, std::size_t files_not_checked);
 
 }  // namespace dc::kernel

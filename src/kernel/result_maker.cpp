@@ -1,19 +1,8 @@
 #include "kernel/result_maker.hpp"
 
-#include <algorithm>
 #include <utility>
 
 namespace dc::kernel::detail {
-
-Verdict combined_verdict(const std::vector<Verdict>& verdicts) {
-  if (std::any_of(verdicts.begin(), verdicts.end(),
-                  [](Verdict v) { return v == Verdict::refuted; }))
-    return Verdict::refuted;
-  if (std::any_of(verdicts.begin(), verdicts.end(),
-                  [](Verdict v) { return v == Verdict::unproved; }))
-    return Verdict::unproved;
-  return Verdict::proved;
-}
 
 ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
                                derivation::SourcePosition position, Verdict verdict,
@@ -44,7 +33,7 @@ void ResultMaker::set_suggestion(ClaimResult& claim, std::string suggestion) {
 }
 
 void ResultMaker::combine(ClaimResult& claim, const ClaimResult& other) {
-  const Verdict v = combined_verdict({claim.verdict_, other.verdict_});
+  const Verdict v = trig::combine({claim.verdict_, other.verdict_});
   if (other.verdict_ != Verdict::proved && claim.verdict_ == Verdict::proved) {
     claim.message_ = other.message_;
     claim.counterexample_ = other.counterexample_;
@@ -113,7 +102,7 @@ StepResult ResultMaker::step(const std::string& id, const std::string& equation,
   s.position_ = position;
   std::vector<Verdict> verdicts;
   for (const auto& c : claims) verdicts.push_back(c.verdict());
-  s.verdict_ = combined_verdict(verdicts);
+  s.verdict_ = trig::combine(verdicts);
   s.claims_ = std::move(claims);
   return s;
 }
@@ -126,12 +115,24 @@ CheckedDerivation ResultMaker::derivation(
   d.model_ = std::move(model);
   std::vector<Verdict> verdicts;
   for (const auto& c : setup) verdicts.push_back(c.verdict());
+  d.setup_verdict_ = trig::combine(verdicts);
   for (const auto& s : steps) verdicts.push_back(s.verdict());
-  d.verdict_ = combined_verdict(verdicts);
+  d.verdict_ = trig::combine(verdicts);
   d.setup_ = std::move(setup);
   d.steps_ = std::move(steps);
   d.matrix_ = matrix;
   return d;
+}
+
+OverallVerdict ResultMaker::overall(const std::vector<const CheckedDerivation*>& derivations,
+                                    const std::vector<Comparison>& comparisons,
+                                    std::size_t files_not_checked) {
+  std::vector<Verdict> verdicts(files_not_checked, Verdict::unproved);
+  for (const auto* d : derivations) verdicts.push_back(d->verdict());
+  for (const auto& c : comparisons) verdicts.push_back(c.claim().verdict());
+  OverallVerdict o;
+  o.verdict_ = trig::combine(verdicts);
+  return o;
 }
 
 Comparison ResultMaker::comparison(std::string entry, std::string matrix,

@@ -101,6 +101,8 @@ class [[nodiscard]] CheckedDerivation {
   /// Claims about the derivation as a whole: the construction, the
   /// elementary matrices, the plane rotations.
   [[nodiscard]] const std::vector<ClaimResult>& setup() const { return setup_; }
+  /// The setup claims combined (UNPROVED when there are none).
+  [[nodiscard]] Verdict setup_verdict() const { return setup_verdict_; }
   [[nodiscard]] const std::vector<StepResult>& steps() const { return steps_; }
   /// The a_ij this derivation states, [row][column], where it states them.
   [[nodiscard]] const std::array<std::array<std::optional<GiNaC::ex>, 3>, 3>& matrix() const {
@@ -114,6 +116,7 @@ class [[nodiscard]] CheckedDerivation {
   CheckedDerivation() = default;
   std::shared_ptr<const derivation::Derivation> model_;
   Verdict verdict_ = Verdict::unproved;
+  Verdict setup_verdict_ = Verdict::unproved;
   std::vector<ClaimResult> setup_;
   std::vector<StepResult> steps_;
   std::array<std::array<std::optional<GiNaC::ex>, 3>, 3> matrix_;
@@ -140,6 +143,21 @@ class [[nodiscard]] Comparison {
   std::string matrix_;
   std::vector<std::pair<std::string, std::string>> values_;
   std::shared_ptr<ClaimResult> claim_;
+};
+
+/// The verdict of a whole verification: every derivation checked and every
+/// comparison of the methods, combined by trig::combine. Never PROVED when
+/// nothing was checked, or when a file given could not be checked. The exit
+/// codes of `verify` and `report` are taken from it.
+class [[nodiscard]] OverallVerdict {
+ public:
+  [[nodiscard]] Verdict verdict() const { return verdict_; }
+  [[nodiscard]] bool proved() const { return verdict_ == Verdict::proved; }
+
+ private:
+  friend class detail::ResultMaker;
+  OverallVerdict() = default;
+  Verdict verdict_ = Verdict::unproved;
 };
 
 }  // namespace dc::kernel

@@ -45,8 +45,10 @@ class EntryFilter {
         try {
           trig::Budget budget(units_);
           return trig::normal_form(entry_ - candidate, budget).numerator.is_zero();
-        } catch (const std::exception&) {
+        } catch (const trig::OutsideFragment&) {
           return false;  // the decider would not prove it either
+        } catch (const trig::BudgetExceeded&) {
+          return false;  // nor this one; anything else is a bug and propagates
         }
       case Mode::never_proved:
         return false;
@@ -149,8 +151,9 @@ std::size_t ConventionCandidate::negations() const {
 }
 
 bool CandidateCheck::all_proved() const {
-  return entries.size() == 9 && std::all_of(entries.begin(), entries.end(),
-                                            [](const EntryCheck& e) { return e.verdict.proved(); });
+  std::vector<trig::Verdict> verdicts;
+  for (const auto& e : entries) verdicts.push_back(e.verdict.verdict());
+  return entries.size() == 9 && trig::combine(verdicts) == trig::Verdict::proved;
 }
 
 std::vector<ConventionCandidate> candidate_order(bool negated_angles) {

@@ -87,15 +87,6 @@ std::vector<const kernel::ClaimResult*> failing_claims(
   return failing;
 }
 
-kernel::Verdict group_verdict(const std::vector<kernel::ClaimResult>& claims) {
-  kernel::Verdict v = kernel::Verdict::proved;
-  for (const auto& c : claims) {
-    if (c.verdict() == kernel::Verdict::refuted) return c.verdict();
-    if (c.verdict() == kernel::Verdict::unproved) v = c.verdict();
-  }
-  return v;
-}
-
 std::size_t display_width(const std::string& text) {
   std::size_t width = 0;
   for (const char c : text) {

@@ -36,11 +36,6 @@ namespace dc::report {
 [[nodiscard]] std::vector<const kernel::ClaimResult*> failing_claims(
     const std::vector<kernel::ClaimResult>& claims);
 
-/// The verdict of a group of claims, as the kernel combines them: REFUTED if
-/// one is, UNPROVED if one is, else PROVED. (Used only to label the setup
-/// group, which has no verdict of its own; steps carry the kernel's.)
-[[nodiscard]] kernel::Verdict group_verdict(const std::vector<kernel::ClaimResult>& claims);
-
 /// Printable width of UTF-8 text, in code points.
 [[nodiscard]] std::size_t display_width(const std::string& text);
 

@@ -161,7 +161,7 @@ void verdict_summary(Document& doc, const VerificationReport& report) {
                     {verdict_span(f.derivation.verdict())}});
   }
   doc.table(std::move(rows));
-  const kernel::Verdict overall = overall_verdict(report);
+  const kernel::Verdict overall = overall_verdict(report).verdict();
   doc.paragraph(
       {text("Overall: "), verdict_span(overall), text(". " + summary_line(report) + ".")});
 }

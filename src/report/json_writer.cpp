@@ -109,7 +109,7 @@ void write_json(std::ostream& out, const VerificationReport& report) {
   const Json document{{"derivations", derivations},
                       {"comparisons", comparisons},
                       {"errors", load_error_lines(report)},
-                      {"verdict", trig::to_string(overall_verdict(report))}};
+                      {"verdict", trig::to_string(overall_verdict(report).verdict())}};
   // Invalid UTF-8 (never expected: the loader reads UTF-8) becomes U+FFFD
   // rather than an exception.
   out << document.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';

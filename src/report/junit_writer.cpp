@@ -76,7 +76,7 @@ void suite_header(XMLPrinter& xml, const std::string& name, std::size_t tests, s
 void derivation_suite(XMLPrinter& xml, const CheckedFile& f) {
   const auto& d = f.derivation;
   const bool has_setup = !d.setup().empty();
-  const kernel::Verdict setup_verdict = group_verdict(d.setup());
+  const kernel::Verdict setup_verdict = d.setup_verdict();
   std::size_t failures = has_setup ? failure(setup_verdict) : 0;
   for (const auto& s : d.steps()) failures += failure(s.verdict());
   suite_header(xml, f.path, d.steps().size() + (has_setup ? 1U : 0U), failures, 0);
@@ -128,7 +128,7 @@ void write_junit(std::ostream& out, const VerificationReport& report) {
     const auto& d = f.derivation;
     if (!d.setup().empty()) {
       ++tests;
-      failures += failure(group_verdict(d.setup()));
+      failures += failure(d.setup_verdict());
     }
     for (const auto& s : d.steps()) {
       ++tests;

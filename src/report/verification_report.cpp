@@ -1,18 +1,13 @@
 #include "report/verification_report.hpp"
 
+#include "kernel/check.hpp"
+
 namespace dc::report {
 
-kernel::Verdict overall_verdict(const VerificationReport& report) {
-  bool refuted = false;
-  bool unproved = !report.load_failures.empty();
-  const auto note = [&](kernel::Verdict v) {
-    refuted = refuted || v == kernel::Verdict::refuted;
-    unproved = unproved || v == kernel::Verdict::unproved;
-  };
-  for (const auto& f : report.files) note(f.derivation.verdict());
-  for (const auto& c : report.comparisons) note(c.claim().verdict());
-  if (refuted) return kernel::Verdict::refuted;
-  return unproved ? kernel::Verdict::unproved : kernel::Verdict::proved;
+kernel::OverallVerdict overall_verdict(const VerificationReport& report) {
+  std::vector<const kernel::CheckedDerivation*> derivations;
+  for (const auto& f : report.files) derivations.push_back(&f.derivation);
+  return kernel::overall_verdict(derivations, report.comparisons, report.load_failures.size());
 }
 
 Tally tally(const VerificationReport& report) {

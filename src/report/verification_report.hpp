@@ -31,9 +31,9 @@ struct VerificationReport {
   std::string tool_version;  ///< e.g. "0.1.0", for SARIF's tool driver
 };
 
-/// REFUTED if any claim or comparison is; else UNPROVED if any is, or if a
-/// file failed to load (it was not checked); else PROVED.
-[[nodiscard]] kernel::Verdict overall_verdict(const VerificationReport& report);
+/// The kernel's verdict on the whole report (kernel::overall_verdict): a file
+/// that failed to load counts as not checked.
+[[nodiscard]] kernel::OverallVerdict overall_verdict(const VerificationReport& report);
 
 /// Counts for the summary line. Claims are setup and step claims; the
 /// comparisons are counted apart.

@@ -11,8 +11,10 @@ add_library(dc_trig STATIC
   structural_hash.cpp
   decide.cpp
   verdict.cpp
-  testing_hooks.cpp
   # The modular check shares no code with the files above (DESIGN.md §4).
   modular_field.cpp
   modular_check.cpp)
 target_link_libraries(dc_trig PUBLIC dc_expr PRIVATE dc_warnings)
+# converter.hpp is internal: on this target's include path only, and guarded.
+target_include_directories(dc_trig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_compile_definitions(dc_trig PRIVATE DC_TRIG_INTERNAL)

@@ -6,11 +6,11 @@
 #include "trig/angles.hpp"
 #include "trig/converter.hpp"
 #include "trig/counterexample.hpp"
+#include "trig/fault_seam.hpp"
 #include "trig/internal_error.hpp"
 #include "trig/modular_check.hpp"
 #include "trig/outside_fragment.hpp"
 #include "trig/structural_hash.hpp"
-#include "trig/testing_hooks.hpp"
 
 namespace dc::trig {
 namespace {
@@ -54,7 +54,7 @@ IdentityVerdict IdentityDecider::decide(const GiNaC::ex& lhs, const GiNaC::ex& r
     // lhs = rhs  <=>  N_l D_r - N_r D_l = 0, the ring being an integral domain.
     TrigPoly d = multiply(left->numerator, right->denominator, budget);
     d -= multiply(right->numerator, left->denominator, budget);
-    if (testing::injected_fault() == testing::Fault::normal_form_says_zero) d = TrigPoly(d.ring());
+    if (fault_seam::normal_form_fault_injected()) d = TrigPoly(d.ring());
     difference = std::move(d);
     v.left_ = NormalForm{basis.to_ex(left->numerator), basis.to_ex(left->denominator),
                          v.side_conditions_};

@@ -1,5 +1,7 @@
 #include "trig/verdict.hpp"
 
+#include <algorithm>
+
 namespace dc::trig {
 
 const char* to_string(Verdict v) {
@@ -12,6 +14,15 @@ const char* to_string(Verdict v) {
       return "UNPROVED";
   }
   return "UNPROVED";
+}
+
+Verdict combine(std::span<const Verdict> verdicts) {
+  const auto any = [&](Verdict v) {
+    return std::find(verdicts.begin(), verdicts.end(), v) != verdicts.end();
+  };
+  if (any(Verdict::refuted)) return Verdict::refuted;
+  if (verdicts.empty() || any(Verdict::unproved)) return Verdict::unproved;
+  return Verdict::proved;
 }
 
 }  // namespace dc::trig

@@ -3,7 +3,9 @@
 // constructor, one friend), so no reporter can print PROVED for an identity
 // the kernel did not prove.
 
+#include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,13 @@ enum class Verdict {
 };
 
 [[nodiscard]] const char* to_string(Verdict v);
+
+/// The one rule that combines verdicts, everywhere: REFUTED if any is, else
+/// UNPROVED if any is or there are none (nothing was proved), else PROVED.
+[[nodiscard]] Verdict combine(std::span<const Verdict> verdicts);
+[[nodiscard]] inline Verdict combine(std::initializer_list<Verdict> verdicts) {
+  return combine(std::span<const Verdict>(verdicts.begin(), verdicts.size()));
+}
 
 /// Why a verdict is UNPROVED.
 enum class UnprovedCause {

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "cli/app.hpp"
-#include "trig/testing_hooks.hpp"
+#include "support/fault_injection.hpp"
 
 int main(int argc, char** argv) {
   dc::trig::testing::inject_fault(dc::trig::testing::Fault::normal_form_says_zero);

@@ -1,7 +1,8 @@
 #pragma once
 // Test-only fault injection, used by the derivcheck_fault_injected test
-// binary to show that a wrong normal form is caught by the modular check and
-// reported as an internal error. Nothing in src/ calls inject_fault.
+// binary and the decider's tests to show that a wrong normal form is caught by
+// the modular check and reported as an internal error. This library is linked
+// only into test programs; build/derivcheck has no definition of the hook.
 
 namespace dc::trig::testing {
 
@@ -11,6 +12,5 @@ enum class Fault {
 };
 
 void inject_fault(Fault fault);
-[[nodiscard]] Fault injected_fault();
 
 }  // namespace dc::trig::testing

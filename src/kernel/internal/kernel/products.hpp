@@ -1,4 +1,7 @@
 #pragma once
+#ifndef DC_KERNEL_INTERNAL
+#error "a kernel-internal header: only src/kernel includes it (src/kernel/CMakeLists.txt)"
+#endif
 // Internal to the kernel: the matrix-product method (the paper's second).
 
 #include <memory>

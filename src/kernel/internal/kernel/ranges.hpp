@@ -1,4 +1,7 @@
 #pragma once
+#ifndef DC_KERNEL_INTERNAL
+#error "a kernel-internal header: only src/kernel includes it (src/kernel/CMakeLists.txt)"
+#endif
 // Range conditions of claims: a side or an angle "= e" is only right when e
 // lies in [0, 180] degrees over the whole domain of the angles; checking the
 // cosine alone would accept -e or 360 - e. Claims are linear in the angles,

@@ -1,4 +1,7 @@
 #pragma once
+#ifndef DC_KERNEL_INTERNAL
+#error "a kernel-internal header: only src/kernel includes it (src/kernel/CMakeLists.txt)"
+#endif
 // Internal to the kernel: deciding identities with the derivation's domain
 // and budget, and printing expressions with its symbol table.
 

@@ -1,4 +1,7 @@
 #pragma once
+#ifndef DC_TRIG_INTERNAL
+#error "a trig-internal header: only src/trig includes it (src/trig/CMakeLists.txt)"
+#endif
 // Internal to the trig layer: the conversion of a GiNaC expression into a
 // quotient of reduced trig polynomials. Layers above use normal_form.hpp and
 // decide.hpp instead.

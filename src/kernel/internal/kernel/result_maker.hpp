@@ -1,6 +1,10 @@
 #pragma once
+#ifndef DC_KERNEL_INTERNAL
+#error "a kernel-internal header: only src/kernel includes it (src/kernel/CMakeLists.txt)"
+#endif
 // Internal to the kernel: the one class allowed to construct results.
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,12 +42,13 @@ class ResultMaker {
 
   static void set_work_spent(CheckedDerivation& d, std::uint64_t units) { d.work_spent_ = units; }
 
+  static OverallVerdict overall(const std::vector<const CheckedDerivation*>& derivations,
+                                const std::vector<Comparison>& comparisons,
+                                std::size_t files_not_checked);
+
   static Comparison comparison(std::string entry, std::string matrix,
                                std::vector<std::pair<std::string, std::string>> values,
                                ClaimResult claim);
 };
-
-/// PROVED if all are, REFUTED if any is, else UNPROVED; PROVED for none.
-[[nodiscard]] Verdict combined_verdict(const std::vector<Verdict>& verdicts);
 
 }  // namespace dc::kernel::detail

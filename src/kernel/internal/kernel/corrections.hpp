@@ -1,4 +1,7 @@
 #pragma once
+#ifndef DC_KERNEL_INTERNAL
+#error "a kernel-internal header: only src/kernel includes it (src/kernel/CMakeLists.txt)"
+#endif
 // Internal to the kernel: the slips a student makes with an angle, as
 // candidate corrections. Each is only a candidate: the kernel offers one as a
 // suggestion after proving it right against the construction.
