@@ -62,8 +62,8 @@ TEST(Derivative, SkewSymmetryCheckIsProvedForEveryAngle) {
   for (const GiNaC::symbol& a : {p.omega, p.phi, p.kappa}) {
     trig::Budget budget;
     const MatrixClaims check = prove_derivative_skew(p.r, derivative(p.r, a, budget), {});
-    ASSERT_EQ(check.claims.size(), 9u);
-    EXPECT_EQ(check.claims[1].statement, "(dR*R^T + R*dR^T)_12 = 0");
+    ASSERT_EQ(check.claims().size(), 9u);
+    EXPECT_EQ(check.claims()[1]->statement(), "(dR*R^T + R*dR^T)_12 = 0");
     EXPECT_TRUE(check.all_proved()) << a.get_name();
   }
 }
@@ -78,9 +78,9 @@ TEST(Derivative, SkewSymmetryCheckFailsForAWrongDerivative) {
   // Row 3 and column 3 of dR*R^T + R*dR^T involve da31.
   for (std::size_t k = 0; k < 9; ++k) {
     const bool involved = k / 3 == 2 || k % 3 == 2;
-    EXPECT_EQ(check.claims[k].verdict->verdict(),
+    EXPECT_EQ(check.claims()[k]->verdict(),
               involved ? trig::Verdict::refuted : trig::Verdict::proved)
-        << check.claims[k].statement;
+        << check.claims()[k]->statement();
   }
 }
 

@@ -92,8 +92,8 @@ TEST(Inverse, ThePapersFormulas) {
   EXPECT_EQ(gimbal_combination(f, f.gimbal[0]), "omega + kappa");
   EXPECT_EQ(gimbal_condition(f, f.gimbal[1]), "phi = -90deg");
   EXPECT_EQ(gimbal_combination(f, f.gimbal[1]), "omega - kappa");
-  ASSERT_EQ(f.structure.claims.size(), 5u);
-  EXPECT_EQ(f.structure.claims[0].statement, "a31");
+  ASSERT_EQ(f.structure.claims().size(), 5u);
+  EXPECT_EQ(f.structure.claims()[0]->statement(), "a31");
   EXPECT_TRUE(f.all_proved());
 }
 

@@ -306,15 +306,30 @@ TEST(RotationMatrix, SmallBudgetThrowsBudgetExceeded) {
 TEST(ProveOrthogonal, PaperMatrixIsProvedEntryByEntry) {
   const OrthogonalityProof proof =
       prove_orthogonal(computed("xyz", Convention::intrinsic), trig::DecideOptions{});
-  ASSERT_EQ(proof.claims.size(), 10u);
-  EXPECT_EQ(proof.claims[1].statement, "(R*R^T)_12 = 0");
-  EXPECT_EQ(proof.claims[9].statement, "det(R) = 1");
-  for (const auto& c : proof.claims) {
-    ASSERT_TRUE(c.verdict.has_value()) << c.statement;
-    EXPECT_TRUE(c.verdict->proved()) << c.statement;
+  ASSERT_EQ(proof.claims().size(), 10u);
+  EXPECT_EQ(proof.claims()[1]->statement(), "(R*R^T)_12 = 0");
+  EXPECT_EQ(proof.claims()[9]->statement(), "det(R) = 1");
+  for (const auto* c : proof.claims()) {
+    ASSERT_TRUE(c->decision().has_value()) << c->statement();
+    EXPECT_TRUE(c->decision()->proved()) << c->statement();
   }
+  ASSERT_EQ(proof.groups().size(), 2u);
+  EXPECT_EQ(proof.groups()[0].statement(), "R*R^T = I");
+  EXPECT_EQ(proof.groups()[0].claims().size(), 9u);
+  EXPECT_EQ(proof.groups()[1].statement(), "det(R) = 1");
   EXPECT_TRUE(proof.all_proved());
-  EXPECT_FALSE(proof.stopped_at.has_value());
+  EXPECT_FALSE(proof.stopped_at().has_value());
+}
+
+// The bug: an empty list of claims combined to PROVED.
+TEST(ProveOrthogonal, NoClaimsAreUnprovedNotProved) {
+  const MatrixClaims none = decide_claims({}, trig::DecideOptions{});
+  EXPECT_EQ(none.verdict(), trig::Verdict::unproved);
+  EXPECT_FALSE(none.all_proved());
+  const MatrixClaims empty_group = decide_claims({{"nothing", {}}}, trig::DecideOptions{});
+  ASSERT_EQ(empty_group.groups().size(), 1u);
+  EXPECT_EQ(empty_group.groups()[0].verdict(), trig::Verdict::unproved);
+  EXPECT_FALSE(empty_group.all_proved());
 }
 
 TEST(ProveOrthogonal, ChainOfSixRotationsIsProved) {
@@ -332,10 +347,11 @@ TEST(ProveOrthogonal, ScaledMatrixIsRefutedNotProved) {
   }
   const OrthogonalityProof proof = prove_orthogonal(m, trig::DecideOptions{});
   EXPECT_FALSE(proof.all_proved());
-  ASSERT_TRUE(proof.claims[0].verdict && proof.claims[1].verdict && proof.claims[9].verdict);
-  EXPECT_EQ(proof.claims[0].verdict->verdict(), trig::Verdict::refuted);  // 4 != 1
-  EXPECT_EQ(proof.claims[1].verdict->verdict(), trig::Verdict::proved);   // 0 = 0 still
-  EXPECT_EQ(proof.claims[9].verdict->verdict(), trig::Verdict::refuted);  // det 8
+  const auto claims = proof.claims();
+  EXPECT_EQ(claims[0]->verdict(), trig::Verdict::refuted);  // 4 != 1
+  EXPECT_EQ(claims[1]->verdict(), trig::Verdict::proved);   // 0 = 0 still
+  EXPECT_EQ(claims[9]->verdict(), trig::Verdict::refuted);  // det 8
+  EXPECT_EQ(proof.verdict(), trig::Verdict::refuted);
 }
 
 TEST(ProveOrthogonal, StopsAfterTheBudgetRunsOut) {
@@ -345,12 +361,17 @@ TEST(ProveOrthogonal, StopsAfterTheBudgetRunsOut) {
   small.work_units = 100;
   const OrthogonalityProof proof =
       prove_orthogonal(computed("xyzxyzxyz", Convention::intrinsic, t), small);
-  ASSERT_EQ(proof.claims.size(), 10u);
-  ASSERT_TRUE(proof.claims[0].verdict.has_value());
-  EXPECT_EQ(proof.claims[0].verdict->verdict(), trig::Verdict::unproved);
-  EXPECT_TRUE(ran_out_of_work_budget(*proof.claims[0].verdict));
-  EXPECT_EQ(proof.stopped_at, "(R*R^T)_11 = 1");
-  for (std::size_t k = 1; k < 10; ++k) EXPECT_FALSE(proof.claims[k].verdict.has_value()) << k;
+  const auto claims = proof.claims();
+  ASSERT_EQ(claims.size(), 10u);
+  ASSERT_TRUE(claims[0]->decision().has_value());
+  EXPECT_EQ(claims[0]->verdict(), trig::Verdict::unproved);
+  EXPECT_TRUE(ran_out_of_work_budget(*claims[0]->decision()));
+  EXPECT_EQ(proof.stopped_at(), "(R*R^T)_11 = 1");
+  for (std::size_t k = 1; k < 10; ++k) {
+    EXPECT_FALSE(claims[k]->decision().has_value()) << k;
+    EXPECT_EQ(claims[k]->verdict(), trig::Verdict::unproved) << k;
+    EXPECT_EQ(claims[k]->reason(), "not attempted: the work budget ran out on (R*R^T)_11 = 1");
+  }
   EXPECT_FALSE(proof.all_proved());
 }
 

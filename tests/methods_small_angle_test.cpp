@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -45,10 +46,28 @@ TEST(FirstOrder, ThePapersMatrixIsTheIdentityPlusTheSkewMatrixOfTheAngles) {
   const Matrix3 r1 = first_order(r, a.all);
   expect_exactly(r1, {"1", "kappa", "-phi", "-kappa", "1", "omega", "phi", "-omega", "1"}, a);
   const MatrixClaims check = prove_first_order(r, r1, a.all, {});
-  ASSERT_EQ(check.claims.size(), 36u);
-  EXPECT_EQ(check.claims[0].statement, "(R1 - R)_11 = 0 at zero angles");
-  EXPECT_EQ(check.claims[9].statement, "d(R1 - R)_11/domega = 0 at zero angles");
+  ASSERT_EQ(check.claims().size(), 36u);
+  EXPECT_EQ(check.claims()[0]->statement(), "(R1 - R)_11 = 0 at zero angles");
+  EXPECT_EQ(check.claims()[9]->statement(), "d(R1 - R)_11/domega = 0 at zero angles");
   EXPECT_TRUE(check.all_proved());
+}
+
+// The bug: the command paired group names with claims by position, assuming
+// groups of nine. Each group now carries its own statement and entries.
+TEST(FirstOrder, ClaimsComeInNamedGroupsOneForTheValueAndOnePerAngle) {
+  Angles a({"omega", "phi"});
+  const Matrix3 r = a.matrix("xy", Convention::intrinsic);
+  const MatrixClaims check = prove_first_order(r, first_order(r, a.all), a.all, {});
+  std::vector<std::string> statements;
+  for (const auto& g : check.groups()) {
+    statements.push_back(g.statement());
+    EXPECT_EQ(g.claims().size(), 9u) << g.statement();
+    EXPECT_EQ(g.verdict(), trig::Verdict::proved) << g.statement();
+  }
+  EXPECT_EQ(statements, (std::vector<std::string>{"R1 = R at zero angles",
+                                                  "dR1/domega = dR/domega at zero angles",
+                                                  "dR1/dphi = dR/dphi at zero angles"}));
+  EXPECT_EQ(check.groups()[2].claims()[0].statement(), "d(R1 - R)_11/dphi = 0 at zero angles");
 }
 
 TEST(FirstOrder, ProperEulerAnglesMergeForSmallAngles) {
@@ -69,13 +88,20 @@ TEST(FirstOrder, AWrongFirstOrderMatrixFailsTheCheck) {
   const MatrixClaims check = prove_first_order(r, r1, a.all, {});
   EXPECT_FALSE(check.all_proved());
   std::size_t refuted = 0;
-  for (const auto& c : check.claims) {
-    if (!c.verdict->proved()) {
+  for (const auto* c : check.claims()) {
+    if (c->verdict() != trig::Verdict::proved) {
       ++refuted;
-      EXPECT_EQ(c.statement, "d(R1 - R)_13/dphi = 0 at zero angles");
+      EXPECT_EQ(c->verdict(), trig::Verdict::refuted);
+      EXPECT_EQ(c->statement(), "d(R1 - R)_13/dphi = 0 at zero angles");
     }
   }
   EXPECT_EQ(refuted, 1u);
+  // The group the claim belongs to says so, by its own statement.
+  ASSERT_EQ(check.groups().size(), 4u);
+  EXPECT_EQ(check.groups()[2].statement(), "dR1/dphi = dR/dphi at zero angles");
+  EXPECT_EQ(check.groups()[2].verdict(), trig::Verdict::refuted);
+  EXPECT_EQ(check.groups()[1].verdict(), trig::Verdict::proved);
+  EXPECT_EQ(check.verdict(), trig::Verdict::refuted);
 }
 
 TEST(FirstOrder, RefusesEntriesNotOverTheBareAngles) {

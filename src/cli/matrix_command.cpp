@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -326,23 +327,8 @@ void write_python(std::ostream& out, const MatrixSettings& settings, const CodeT
 // ----------------------------------------------------------------------------
 // --prove orthogonal --method normal-form
 
-// A claim's verdict word: the decider's, or UNPROVED when not attempted.
-trig::Verdict verdict_of(const methods::MatrixClaim& c) {
-  return c.verdict ? c.verdict->verdict() : trig::Verdict::unproved;
-}
-
-std::string reason_of(const methods::MatrixClaim& c, const methods::OrthogonalityProof& proof) {
-  if (c.verdict) return c.verdict->reason();
-  return "not attempted: the work budget ran out on " + proof.stopped_at.value_or("a claim");
-}
-
-const char* overall_verdict(const methods::OrthogonalityProof& proof) {
-  bool unproved = false;
-  for (const auto& c : proof.claims) {
-    if (verdict_of(c) == trig::Verdict::refuted) return trig::to_string(trig::Verdict::refuted);
-    if (verdict_of(c) == trig::Verdict::unproved) unproved = true;
-  }
-  return trig::to_string(unproved ? trig::Verdict::unproved : trig::Verdict::proved);
+const char* overall_verdict(const methods::MatrixClaims& claims) {
+  return trig::to_string(claims.verdict());
 }
 
 constexpr const char* budget_hint =
@@ -358,27 +344,28 @@ std::string counterexample_text(const trig::Counterexample& c) {
 }
 
 // One claim's line: "STATEMENT: VERDICT" and, unless PROVED, why.
-std::string claim_line(const methods::MatrixClaim& c, const methods::MatrixClaims& claims,
-                       const std::string& statement) {
-  std::string line = statement + ": " + trig::to_string(verdict_of(c));
-  if (verdict_of(c) == trig::Verdict::unproved) {
-    line += " (" + reason_of(c, claims) + ")";
-  } else if (verdict_of(c) == trig::Verdict::refuted && c.verdict->counterexample()) {
-    line += " (" + counterexample_text(*c.verdict->counterexample()) + ")";
+std::string claim_line(const methods::MatrixClaim& c, const std::string& statement) {
+  std::string line = statement + ": " + trig::to_string(c.verdict());
+  if (c.verdict() == trig::Verdict::unproved) {
+    line += " (" + c.reason() + ")";
+  } else if (c.verdict() == trig::Verdict::refuted && c.decision()->counterexample()) {
+    line += " (" + counterexample_text(*c.decision()->counterexample()) + ")";
   }
   return line;
 }
 
 std::size_t proved_count(const methods::MatrixClaims& claims) {
+  const auto all = claims.claims();
   return static_cast<std::size_t>(std::count_if(
-      claims.claims.begin(), claims.claims.end(),
-      [](const methods::MatrixClaim& c) { return verdict_of(c) == trig::Verdict::proved; }));
+      all.begin(), all.end(),
+      [](const methods::MatrixClaim* c) { return c->verdict() == trig::Verdict::proved; }));
 }
 
 bool ran_out(const methods::MatrixClaims& claims) {
-  return claims.stopped_at.has_value() ||
-         std::any_of(claims.claims.begin(), claims.claims.end(), [](const methods::MatrixClaim& c) {
-           return c.verdict && methods::ran_out_of_work_budget(*c.verdict);
+  const auto all = claims.claims();
+  return claims.stopped_at().has_value() ||
+         std::any_of(all.begin(), all.end(), [](const methods::MatrixClaim* c) {
+           return c->decision() && methods::ran_out_of_work_budget(*c->decision());
          });
 }
 
@@ -391,25 +378,24 @@ struct ClaimsText {
 
 void write_summary(std::ostream& out, const methods::MatrixClaims& claims, const ClaimsText& text) {
   out << "summary: " << text.summary << ": " << overall_verdict(claims) << " ("
-      << proved_count(claims) << " of " << claims.claims.size() << " claims proved)\n";
+      << proved_count(claims) << " of " << claims.claims().size() << " claims proved)\n";
   if (ran_out(claims)) out << "hint: the work budget ran out; " << text.hint << '\n';
 }
 
 void write_proof_text(std::ostream& out, const methods::MatrixClaims& claims,
                       const ClaimsText& text) {
   out << '\n' << text.heading << '\n';
-  for (const auto& c : claims.claims) out << claim_line(c, claims, c.statement) << '\n';
+  for (const auto* c : claims.claims()) out << claim_line(*c, c->statement()) << '\n';
   write_summary(out, claims, text);
 }
 
-Json claim_json(const methods::MatrixClaim& c, const methods::MatrixClaims& claims,
-                const std::string& statement) {
+Json claim_json(const methods::MatrixClaim& c, const std::string& statement) {
   Json claim;
   claim["statement"] = statement;
-  claim["verdict"] = trig::to_string(verdict_of(c));
-  claim["reason"] = reason_of(c, claims);
-  if (c.verdict && c.verdict->counterexample()) {
-    const trig::Counterexample& ce = *c.verdict->counterexample();
+  claim["verdict"] = trig::to_string(c.verdict());
+  claim["reason"] = c.reason();
+  if (c.decision() && c.decision()->counterexample()) {
+    const trig::Counterexample& ce = *c.decision()->counterexample();
     Json angles = Json::object();
     for (const auto& a : ce.angles) angles[a.name] = a.degrees;
     claim["counterexample"] = {
@@ -418,14 +404,13 @@ Json claim_json(const methods::MatrixClaim& c, const methods::MatrixClaims& clai
   return claim;
 }
 
-// `statements`, when given, replaces the claims' own statements.
-Json proof_json(const methods::MatrixClaims& proof, const std::string& claim_name,
-                const std::vector<std::string>& statements = {}) {
+// Each claim as `statement_of` states it (default: the claim's own statement).
+Json proof_json(
+    const methods::MatrixClaims& proof, const std::string& claim_name,
+    const std::function<std::string(const methods::MatrixClaim&)>& statement_of =
+        [](const methods::MatrixClaim& c) { return c.statement(); }) {
   Json claims = Json::array();
-  for (std::size_t k = 0; k < proof.claims.size(); ++k) {
-    const auto& c = proof.claims[k];
-    claims.push_back(claim_json(c, proof, k < statements.size() ? statements[k] : c.statement));
-  }
+  for (const auto* c : proof.claims()) claims.push_back(claim_json(*c, statement_of(*c)));
   Json j;
   j["claim"] = claim_name;
   j["method"] = "normal-form";
@@ -564,25 +549,14 @@ int run_small_angle(const MatrixSettings& settings, Streams streams,
   write_text_matrix(out, print_entries(r1, s.symbols, expr::Syntax::text));
   out << "\ncheck: R1 and R agree at zero angles, and so do their first derivatives; decided "
          "exactly by the trig normal form:\n";
-  // The claims come in groups of nine (one per entry): one line per group,
-  // and the entries of a group that is not proved.
-  std::vector<std::string> groups{"R1 = R at zero angles"};
-  for (const auto& a : s.distinct_angles) {
-    groups.push_back("dR1/d" + a.get_name() + " = dR/d" + a.get_name() + " at zero angles");
-  }
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    std::vector<const methods::MatrixClaim*> failed;
-    bool proved = true;
-    for (std::size_t k = 9 * g; k < 9 * g + 9 && k < check.claims.size(); ++k) {
-      if (verdict_of(check.claims[k]) != trig::Verdict::proved) {
-        failed.push_back(&check.claims[k]);
-        proved = false;
-      }
+  // One line per group (the entries of one identity), and the entries of a
+  // group that is not proved.
+  for (const auto& g : check.groups()) {
+    out << g.statement() << ": " << trig::to_string(g.verdict()) << " (" << g.claims().size()
+        << " entries)\n";
+    for (const auto& c : g.claims()) {
+      if (c.verdict() != trig::Verdict::proved) out << "  " << claim_line(c, c.statement()) << '\n';
     }
-    out << groups[g] << ": "
-        << trig::to_string(proved ? trig::Verdict::proved : trig::Verdict::unproved)
-        << " (9 entries)\n";
-    for (const auto* c : failed) out << "  " << claim_line(*c, check, c->statement) << '\n';
   }
   write_summary(out, check, {"", identity, "raise the work budget with --max-work"});
   out << "the rest, R - R1, is then of second order in the angles by Taylor's theorem (not a "
@@ -596,7 +570,7 @@ int run_small_angle(const MatrixSettings& settings, Streams streams,
 // "a31 = sin(phi)", "phi = 90deg: a12 = sin(omega + kappa)".
 std::string structure_statement(const methods::MatrixClaim& c, const expr::SymbolTable& symbols,
                                 const std::string& prefix) {
-  return prefix + c.statement + " = " + expr::print(c.rhs, symbols);
+  return prefix + c.statement() + " = " + expr::print(c.rhs(), symbols);
 }
 
 // "R unchanged by omega -> omega + t, kappa -> kappa - t": only omega + kappa counts.
@@ -618,9 +592,9 @@ int run_inverse(const MatrixSettings& settings, Streams streams,
                              f.names[0] + " and " + f.names[2] + " come out in (-180deg, 180deg]";
   const std::string lock = factor + " = 0";
   const int code = f.all_proved() ? exit_ok : exit_failed;
-  std::vector<std::string> structure;
-  for (const auto& c : f.structure.claims)
-    structure.push_back(structure_statement(c, s.symbols, ""));
+  const auto structure = [&](const methods::MatrixClaim& c) {
+    return structure_statement(c, s.symbols, "");
+  };
 
   auto& out = streams.out;
   if (settings.format == "json") {
@@ -636,17 +610,16 @@ int run_inverse(const MatrixSettings& settings, Streams streams,
                         {"determined", methods::gimbal_combination(f, g)},
                         {"formula", "atan2(" + methods::entry_text(g.y) + ", " +
                                         methods::entry_text(g.x) + ")"}});
-      for (const auto& c : g.entries.claims) {
+      for (const auto* c : g.entries.claims()) {
         claims["claims"].push_back(
-            claim_json(c, g.entries, structure_statement(c, s.symbols, condition + ": ")));
+            claim_json(*c, structure_statement(*c, s.symbols, condition + ": ")));
       }
-      for (const auto& c : g.invariance.claims) {
-        claims["claims"].push_back(claim_json(
-            c, g.invariance, condition + ": " + invariance_text(f, g) + ", " + c.statement));
+      for (const auto* c : g.invariance.claims()) {
+        claims["claims"].push_back(
+            claim_json(*c, condition + ": " + invariance_text(f, g) + ", " + c->statement()));
       }
     }
-    claims["verdict"] =
-        trig::to_string(f.all_proved() ? trig::Verdict::proved : trig::Verdict::unproved);
+    claims["verdict"] = trig::to_string(f.verdict());
     Json j = json_header(settings, names);
     j["inverse"] = {{"note",
                      "asin, acos and atan2 are outside the kernel's fragment and the expression "
@@ -673,29 +646,26 @@ int run_inverse(const MatrixSettings& settings, Streams streams,
         << " = atan2(" << methods::entry_text(g.y) << ", " << methods::entry_text(g.x) << ")\n";
   }
   out << "\nstructure the formulas read, decided exactly by the trig normal form:\n";
-  for (std::size_t k = 0; k < f.structure.claims.size(); ++k) {
-    out << "  " << claim_line(f.structure.claims[k], f.structure, structure[k]) << '\n';
-  }
+  for (const auto* c : f.structure.claims()) out << "  " << claim_line(*c, structure(*c)) << '\n';
   std::size_t proved = proved_count(f.structure);
-  std::size_t total = f.structure.claims.size();
+  std::size_t total = f.structure.claims().size();
   for (const auto& g : f.gimbal) {
     const std::string condition = methods::gimbal_condition(f, g) + ": ";
-    for (const auto& c : g.entries.claims) {
-      out << "  " << claim_line(c, g.entries, structure_statement(c, s.symbols, condition)) << '\n';
+    for (const auto* c : g.entries.claims()) {
+      out << "  " << claim_line(*c, structure_statement(*c, s.symbols, condition)) << '\n';
     }
-    const bool invariant = g.invariance.all_proved();
+    const auto invariance = g.invariance.claims();
     out << "  " << condition << invariance_text(f, g) << ": " << overall_verdict(g.invariance)
-        << " (9 entries)\n";
-    for (const auto& c : g.invariance.claims) {
-      if (verdict_of(c) != trig::Verdict::proved) {
-        out << "    " << claim_line(c, g.invariance, c.statement) << '\n';
+        << " (" << invariance.size() << " entries)\n";
+    for (const auto* c : invariance) {
+      if (c->verdict() != trig::Verdict::proved) {
+        out << "    " << claim_line(*c, c->statement()) << '\n';
       }
     }
-    proved += proved_count(g.entries) + (invariant ? 1 : 0);
-    total += g.entries.claims.size() + 1;
+    proved += proved_count(g.entries) + (g.invariance.all_proved() ? 1 : 0);
+    total += g.entries.claims().size() + 1;
   }
-  out << "summary: the structure the formulas read: "
-      << trig::to_string(f.all_proved() ? trig::Verdict::proved : trig::Verdict::unproved) << " ("
+  out << "summary: the structure the formulas read: " << trig::to_string(f.verdict()) << " ("
       << proved << " of " << total << " claims proved); the formulas follow from it where "
       << factor << " > 0\n";
   return code;

@@ -28,8 +28,8 @@ std::string entry_label(std::size_t row, std::size_t column) {
 
 // The claim a_ij = sign * form; the statement names the entry only (the
 // caller prints the form, which needs the symbol table).
-MatrixClaim entry_claim(const Matrix3& r, const EntryRef& e, const ex& form) {
-  return {entry_label(e.row, e.column), r[e.row][e.column], e.sign * form, std::nullopt};
+MatrixIdentity entry_claim(const Matrix3& r, const EntryRef& e, const ex& form) {
+  return {entry_label(e.row, e.column), r[e.row][e.column], e.sign * form};
 }
 
 // The entry (row, column) with r = sign * form, searching `cells`.
@@ -96,21 +96,22 @@ GimbalCase gimbal_case(const Matrix3& r, const std::array<GiNaC::symbol, 3>& ang
     Matrix3 unlocked;  // R at the middle value, the angles not yet substituted
     for (std::size_t i = 0; i < 3; ++i)
       for (std::size_t j = 0; j < 3; ++j) unlocked[i][j] = r[i][j].subs(at);
-    g.entries = decide_claims({{entry_label(y->row, y->column), unlocked[y->row][y->column],
-                                y->sign * GiNaC::sin(combination), std::nullopt},
-                               {entry_label(x->row, x->column), unlocked[x->row][x->column],
-                                x->sign * GiNaC::cos(combination), std::nullopt}},
-                              options);
+    IdentityGroup entries{"the entries of the combination", {}};
+    entries.identities.push_back({entry_label(y->row, y->column), unlocked[y->row][y->column],
+                                  y->sign * GiNaC::sin(combination)});
+    entries.identities.push_back({entry_label(x->row, x->column), unlocked[x->row][x->column],
+                                  x->sign * GiNaC::cos(combination)});
+    g.entries = decide_claims({std::move(entries)}, options);
     const GiNaC::symbol t("t");
     const GiNaC::exmap shift{{angles[0], angles[0] + t}, {angles[2], angles[2] - s * t}};
-    std::vector<MatrixClaim> invariance;
+    IdentityGroup invariance{"R unchanged by the shift", {}};
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 3; ++j) {
-        invariance.push_back(
-            {entry_label(i, j), unlocked[i][j].subs(shift), unlocked[i][j], std::nullopt});
+        invariance.identities.push_back(
+            {entry_label(i, j), unlocked[i][j].subs(shift), unlocked[i][j]});
       }
     }
-    g.invariance = decide_claims(std::move(invariance), options);
+    g.invariance = decide_claims({std::move(invariance)}, options);
     return g;
   }
   throw std::logic_error("derive_inverse: no combination of the outer angles at gimbal lock");
@@ -122,11 +123,13 @@ double value_of(const EntryRef& e, const NumericMatrix& m) {
 
 }  // namespace
 
-bool InverseFormulas::all_proved() const {
-  if (!structure.all_proved()) return false;
-  return std::all_of(gimbal.begin(), gimbal.end(), [](const GimbalCase& g) {
-    return g.entries.all_proved() && g.invariance.all_proved();
-  });
+trig::Verdict InverseFormulas::verdict() const {
+  std::vector<trig::Verdict> verdicts{structure.verdict()};
+  for (const auto& g : gimbal) {
+    verdicts.push_back(g.entries.verdict());
+    verdicts.push_back(g.invariance.verdict());
+  }
+  return trig::combine(verdicts);
 }
 
 InverseFormulas derive_inverse(const Matrix3& r, const std::array<GiNaC::symbol, 3>& angles,
@@ -168,11 +171,12 @@ InverseFormulas derive_inverse(const Matrix3& r, const std::array<GiNaC::symbol,
   f.recovery = {
       AngleRecovery{1, tait_bryan ? InverseFunction::asin : InverseFunction::acos, m, std::nullopt},
       from_row.recovery, from_column.recovery};
-  std::vector<MatrixClaim> structure{entry_claim(r, m, middle_form)};
+  IdentityGroup structure{"the entries the formulas read", {entry_claim(r, m, middle_form)}};
   for (const auto* reading : {&from_row, &from_column}) {
-    for (const auto& [e, form] : reading->used) structure.push_back(entry_claim(r, e, form));
+    for (const auto& [e, form] : reading->used)
+      structure.identities.push_back(entry_claim(r, e, form));
   }
-  f.structure = decide_claims(std::move(structure), options);
+  f.structure = decide_claims({std::move(structure)}, options);
   const std::array<ex, 2> ends = tait_bryan ? std::array<ex, 2>{GiNaC::Pi / 2, -GiNaC::Pi / 2}
                                             : std::array<ex, 2>{ex(0), GiNaC::Pi};
   for (const ex& end : ends) f.gimbal.push_back(gimbal_case(r, angles, m, end, options));

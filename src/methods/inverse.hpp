@@ -64,7 +64,9 @@ struct InverseFormulas {
   /// The five entries the formulas read, each proved to have its form.
   MatrixClaims structure;
   std::vector<GimbalCase> gimbal;  ///< the two ends of the middle angle's range
-  [[nodiscard]] bool all_proved() const;
+  /// trig::combine of the structure's, the entries' and the invariances' verdicts.
+  [[nodiscard]] trig::Verdict verdict() const;
+  [[nodiscard]] bool all_proved() const { return verdict() == trig::Verdict::proved; }
 };
 
 /// Derives the formulas for `r`, the (passive or transposed) matrix of a

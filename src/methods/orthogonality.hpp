@@ -8,7 +8,7 @@
 
 namespace dc::methods {
 
-/// The nine entries of R*R^T = I, row by row, then det(R) = 1.
+/// Two groups: "R*R^T = I" (its nine entries, row by row) and "det(R) = 1".
 using OrthogonalityProof = MatrixClaims;
 
 /// Decides each entry of R*R^T = I and det(R) = 1 for `r` (normally from

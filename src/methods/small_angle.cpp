@@ -71,23 +71,25 @@ Matrix3 first_order(const Matrix3& r, const std::vector<GiNaC::symbol>& angles) 
 MatrixClaims prove_first_order(const Matrix3& r, const Matrix3& r1,
                                const std::vector<GiNaC::symbol>& angles,
                                const trig::DecideOptions& options) {
-  std::vector<MatrixClaim> claims;
+  std::vector<IdentityGroup> groups{{"R1 = R at zero angles", {}}};
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
-      claims.push_back({"(R1 - R)_" + entry_name(i, j) + " = 0 at zero angles",
-                        at_zero(r1[i][j], angles), at_zero(r[i][j], angles), std::nullopt});
+      groups.back().identities.push_back({"(R1 - R)_" + entry_name(i, j) + " = 0 at zero angles",
+                                          at_zero(r1[i][j], angles), at_zero(r[i][j], angles)});
     }
   }
   for (const auto& a : angles) {
+    const std::string d = "d" + a.get_name();
+    groups.push_back({"dR1/" + d + " = dR/" + d + " at zero angles", {}});
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 3; ++j) {
-        claims.push_back(
-            {"d(R1 - R)_" + entry_name(i, j) + "/d" + a.get_name() + " = 0 at zero angles",
-             at_zero(r1[i][j].diff(a), angles), at_zero(r[i][j].diff(a), angles), std::nullopt});
+        groups.back().identities.push_back(
+            {"d(R1 - R)_" + entry_name(i, j) + "/" + d + " = 0 at zero angles",
+             at_zero(r1[i][j].diff(a), angles), at_zero(r[i][j].diff(a), angles)});
       }
     }
   }
-  return decide_claims(std::move(claims), options);
+  return decide_claims(std::move(groups), options);
 }
 
 }  // namespace dc::methods
