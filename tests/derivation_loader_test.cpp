@@ -701,7 +701,54 @@ TEST(DerivationLoader, StepTargetArcTriangleAndRuleAreChecked) {
       error_of(replaced(spherical_file, "rule = \"arc-difference\"", "rule = \"law-of-tangents\"")),
       err("31:8",
           "unknown rule 'law-of-tangents' (rules: right-triangle, law-of-cosines, "
-          "arc-sum, arc-difference, law-of-cosines-for-angles, law-of-sines)"));
+          "arc-sum, arc-difference)"));
+}
+
+// derives = [...] declares the subset of the a_ij a file derives
+// (docs/derivation-format.md); each value is checked where it stands.
+TEST(DerivationLoader, DerivesNamesDistinctEntriesOfTheMatrix) {
+  const std::string declared = replaced(spherical_file, "method = \"spherical\"\n",
+                                        "method = \"spherical\"\nderives = [\"a12\", \"a31\"]\n");
+  const Derivation d = load_text(declared, "t.toml");
+  ASSERT_TRUE(d.derives);
+  ASSERT_EQ(d.derives->size(), 2u);
+  EXPECT_EQ(d.derives->front().text, "a12");
+  EXPECT_EQ(d.derives->front().position, position(5, 12));
+  EXPECT_EQ(d.derives_position, position(5, 11));
+  EXPECT_FALSE(load_text(spherical_file, "t.toml").derives);
+
+  const auto with = [](std::string_view value) {
+    return replaced(spherical_file, "method = \"spherical\"\n",
+                    "method = \"spherical\"\nderives = " + std::string(value) + "\n");
+  };
+  EXPECT_EQ(error_of(with("[\"a12\", \"a41\"]")),
+            err("5:19",
+                "each entry of 'derives' must be an entry of the rotation matrix, a11 "
+                "to a33, not 'a41'"));
+  EXPECT_EQ(error_of(with("[\"a12\", \"a12\"]")), err("5:19", "'derives' names 'a12' twice"));
+  EXPECT_EQ(error_of(with("[]")),
+            err("5:11",
+                "'derives' is empty; name the entries the file derives, e.g. derives = "
+                "[\"a11\"], or leave it out to derive all nine"));
+  EXPECT_EQ(error_of(with("\"a12\"")), err("5:11", "'derives' must be an array, not a string"));
+  // A substitution derives coordinates, not entries: the key is unknown there.
+  const std::string substitution =
+      replaced(substitution_file, "format = 1\n", "format = 1\nderives = [\"a11\"]\n");
+  EXPECT_NE(error_of(substitution).find("unknown key 'derives'"), std::string::npos)
+      << error_of(substitution);
+}
+
+// Regression: law-of-sines and law-of-cosines-for-angles were catalogued, but
+// no step could be PROVED with them (steps target arcs, not angles); they
+// are withdrawn, so naming one is a positioned error like any unknown rule.
+TEST(DerivationLoader, WithdrawnAngleRulesAreRejectedWithTheirPosition) {
+  for (const char* rule : {"law-of-sines", "law-of-cosines-for-angles"}) {
+    EXPECT_EQ(
+        error_of(replaced(spherical_file, "rule = \"arc-difference\"",
+                          std::string("rule = \"") + rule + "\"")),
+        err("31:8", std::string("unknown rule '") + rule +
+                        "' (rules: right-triangle, law-of-cosines, arc-sum, arc-difference)"));
+  }
 }
 
 // ------------------------------------------------------------------ claims
@@ -806,7 +853,7 @@ TEST(DerivationLoader, ReportsEverySchemaErrorInFileOrder) {
                           err("25:10", "'figure' must be an integer, not a string"),
                           err("30:8",
                               "unknown rule 'x' (rules: right-triangle, law-of-cosines, arc-sum, "
-                              "arc-difference, law-of-cosines-for-angles, law-of-sines)"),
+                              "arc-difference)"),
                           err("44:1", "claim 3 of step 'a12' has no 'why'")));
 }
 
@@ -1094,7 +1141,7 @@ INSTANTIATE_TEST_SUITE_P(
         CorpusCase{"unknown-rule.toml",
                    "tests/corpus/fail/unknown-rule.toml:31:8: error: unknown rule "
                    "'law-of-tangents' (rules: right-triangle, law-of-cosines, arc-sum, "
-                   "arc-difference, law-of-cosines-for-angles, law-of-sines)"},
+                   "arc-difference)"},
         CorpusCase{"unknown-symbol.toml",
                    "tests/corpus/fail/unknown-symbol.toml:33:15: error: unknown symbol 'theta' "
                    "(declared: phi)"},

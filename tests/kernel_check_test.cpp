@@ -144,7 +144,9 @@ INSTANTIATE_TEST_SUITE_P(
                "instance cos(90deg - omega)*cos(kappa) + sin(90deg - omega)*cos(90deg - phi)*"
                "sin(kappa) = "},
         Defect{"wrong-target.toml", "a32", "arc zy* is the target a23"},
-        Defect{"side-outside-range.toml", "a31", "side x*z = -90deg + phi"}),
+        Defect{"side-outside-range.toml", "a31", "side x*z = -90deg + phi"},
+        Defect{"duplicate-entry.toml", "a31-again", "a31 is derived once"},
+        Defect{"angle-at-the-wrong-vertex.toml", "a22", "angle y*'yy* = 90deg + phi"}),
     [](const ::testing::TestParamInfo<Defect>& case_info) {
       std::string name = case_info.param.file;
       name = name.substr(0, name.find('.'));

@@ -113,20 +113,15 @@ TEST_F(SphereRules, ArcsAlongOneGreatCircleAdd) {
 }
 
 TEST_F(SphereRules, NamesRoundTrip) {
-  for (const char* name : {"right-triangle", "law-of-cosines", "arc-sum", "arc-difference",
-                           "law-of-cosines-for-angles", "law-of-sines"}) {
+  for (const char* name : {"right-triangle", "law-of-cosines", "arc-sum", "arc-difference"}) {
     const auto rule = rule_from_name(name);
     ASSERT_TRUE(rule) << name;
     EXPECT_STREQ(rule_name(*rule), name);
   }
   EXPECT_FALSE(rule_from_name("law-of-tangents"));
-}
-
-TEST_F(SphereRules, AngleRulesOnTheOctantTriangle) {
-  // The octant triangle has every side and angle 90 degrees.
-  const ex right = GiNaC::Pi / 2;
-  EXPECT_TRUE(proved(law_of_cosines_for_angles(right, right, right), 0));  // cos A = 0
-  EXPECT_TRUE(proved(law_of_sines(right, right, right), 1));               // sin b = 1
+  // Withdrawn until steps can target an angle: no step could prove with them.
+  EXPECT_FALSE(rule_from_name("law-of-sines"));
+  EXPECT_FALSE(rule_from_name("law-of-cosines-for-angles"));
 }
 
 }  // namespace

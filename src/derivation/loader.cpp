@@ -504,8 +504,9 @@ constexpr std::array<std::string_view, 3> method_names{"spherical", "substitutio
 std::vector<std::string_view> top_level_keys(std::optional<Method> method) {
   std::vector<std::string_view> keys{"format", "title",     "source", "method",
                                      "note",   "reference", "angles"};
-  const std::vector<std::string_view> spherical{"axes", "points", "steps"};
-  const std::vector<std::string_view> matrix_product{"rotation-matrix", "matrices", "products"};
+  const std::vector<std::string_view> spherical{"axes", "points", "steps", "derives"};
+  const std::vector<std::string_view> matrix_product{"rotation-matrix", "matrices", "products",
+                                                     "derives"};
   const std::vector<std::string_view> substitution{"coordinates", "rotations"};
   if (!method || *method == Method::spherical) {
     keys.insert(keys.end(), spherical.begin(), spherical.end());
@@ -517,6 +518,7 @@ std::vector<std::string_view> top_level_keys(std::optional<Method> method) {
     keys.insert(keys.end(), substitution.begin(), substitution.end());
   }
   if (method && *method != Method::spherical) keys.push_back("steps");
+  if (!method) keys.push_back("derives");
   return keys;
 }
 
@@ -737,10 +739,40 @@ class Loader {
     read_angles(top.required("angles"));
     read_reference(top.optional("reference"));
 
+    if (method == Method::spherical || method == Method::matrix_product) {
+      read_derives(top.optional("derives"));
+    }
     if (method == Method::spherical) read_spherical(top);
     if (method == Method::matrix_product) read_matrix_product(top);
     if (method == Method::substitution) read_substitution(top);
     top.report_unknown_keys();
+  }
+
+  // derives = ["a11", "a12"]: the subset of the a_ij the file derives, each
+  // an entry of the rotation matrix, none twice, at least one.
+  void read_derives(const toml::node* node) {
+    auto names = read_names(node, "'derives'");
+    if (!names) return;
+    if (names->empty()) {
+      report(*node,
+             "'derives' is empty; name the entries the file derives, e.g. derives = [\"a11\"], "
+             "or leave it out to derive all nine");
+      return;
+    }
+    bool valid = true;
+    for (const Name& name : *names) {
+      const std::string& t = name.text;
+      const auto index = [](char c) { return c >= '1' && c <= '3'; };
+      if (t.size() == 3 && t[0] == 'a' && index(t[1]) && index(t[2])) continue;
+      problems_.add(name.position,
+                    "each entry of 'derives' must be an entry of the rotation matrix, a11 to a33, "
+                    "not " +
+                        shown(t));
+      valid = false;
+    }
+    if (!all_distinct(*names, "'derives'") || !valid) return;
+    derivation_.derives = std::move(*names);
+    derivation_.derives_position = position_of(*node);
   }
 
   std::optional<Method> read_method(const toml::node* node) {

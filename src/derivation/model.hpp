@@ -38,9 +38,8 @@ enum class Method { spherical, substitution, matrix_product };
 
 /// The rules a spherical step may name (docs/derivation-format.md). The
 /// kernel implements each; the loader rejects any other name.
-inline constexpr std::array<std::string_view, 6> rule_names{
-    "right-triangle", "law-of-cosines", "arc-sum", "arc-difference", "law-of-cosines-for-angles",
-    "law-of-sines"};
+inline constexpr std::array<std::string_view, 4> rule_names{"right-triangle", "law-of-cosines",
+                                                            "arc-sum", "arc-difference"};
 
 /// An angle symbol: omega = { tex = '\omega', domain = ['0deg', '90deg'] }.
 /// The domain is the open interval lower < angle < upper, in the expression
@@ -179,6 +178,12 @@ struct Derivation {
   std::optional<Reference> reference;
   /// One symbol table for every expression of the file (DESIGN.md §9).
   std::shared_ptr<expr::SymbolTable> symbols;
+
+  /// The entries a_ij the file derives when it declares a subset with
+  /// `derives = ["a11", "a12"]`; nullopt means all nine, each exactly once
+  /// (docs/derivation-format.md). Spherical and matrix-product files only.
+  std::optional<std::vector<Name>> derives;
+  SourcePosition derives_position;  ///< of the `derives` array
 
   // spherical
   std::array<Name, 3> new_axes;  ///< rows of the matrix: x, y, z

@@ -2,8 +2,10 @@
 # step and derivation verdicts.
 add_library(dc_kernel STATIC
   check.cpp
+  completeness.cpp
   corrections.cpp
   decide_claim.cpp
+  model_shape.cpp
   products.cpp
   ranges.cpp
   reference.cpp

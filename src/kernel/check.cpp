@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "expr/printer.hpp"
+#include "kernel/completeness.hpp"
 #include "kernel/decide_claim.hpp"
+#include "kernel/model_shape.hpp"
 #include "kernel/products.hpp"
 #include "kernel/result_maker.hpp"
 #include "kernel/spherical.hpp"
@@ -17,6 +19,7 @@ namespace dc::kernel {
 
 CheckedDerivation check(std::shared_ptr<const derivation::Derivation> model,
                         const CheckOptions& options) {
+  detail::check_model_shape(*model);  // before any index into it
   trig::WorkPool pool(options.total_work_units, options.time_limit);
   const detail::Context context(*model, options, pool);
   CheckedDerivation checked = [&] {
@@ -26,11 +29,15 @@ CheckedDerivation check(std::shared_ptr<const derivation::Derivation> model,
         std::vector<ClaimResult> setup = checker.build();
         std::vector<StepResult> steps;
         std::array<std::array<std::optional<GiNaC::ex>, 3>, 3> matrix;
+        detail::EntryLedger ledger(*model);
         for (const auto& s : model->spherical_steps) {
-          steps.push_back(checker.check_step(s));
-          matrix[static_cast<std::size_t>(s.target.text[1] - '1')]
-                [static_cast<std::size_t>(s.target.text[2] - '1')] = s.result.value;
+          steps.push_back(checker.check_step(s, ledger.record(s.id, checker.derived_entry(s))));
+          if (ledger.last_was_first()) {
+            matrix[static_cast<std::size_t>(s.target.text[1] - '1')]
+                  [static_cast<std::size_t>(s.target.text[2] - '1')] = s.result.value;
+          }
         }
+        setup.push_back(ledger.coverage());
         return detail::ResultMaker::derivation(model, std::move(setup), std::move(steps), matrix);
       }
       case derivation::Method::matrix_product:

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "expr/bounded_expand.hpp"
+#include "kernel/completeness.hpp"
 #include "kernel/reference.hpp"
 #include "kernel/result_maker.hpp"
 #include "methods/rotation.hpp"
@@ -64,8 +65,13 @@ CheckedDerivation check_products(const Context& context,
   std::map<std::string, const derivation::Product*> products;
   for (const auto& p : d.products) products[p.name.text] = &p;
   std::vector<StepResult> steps;
+  EntryLedger ledger(d);
   for (const auto& s : d.product_steps) {
     std::vector<ClaimResult> claims;
+    const bool of_rotation_matrix = s.product.text == d.rotation_matrix.text;
+    if (of_rotation_matrix) {
+      if (auto structure = ledger.record(s.id, s.target)) claims.push_back(std::move(*structure));
+    }
     const std::size_t row = static_cast<std::size_t>(s.target.text[1] - '1');
     const std::size_t column = static_cast<std::size_t>(s.target.text[2] - '1');
     const derivation::Product& product = *products.at(s.product.text);
@@ -95,17 +101,17 @@ CheckedDerivation check_products(const Context& context,
         const std::string what = "instance is row " + std::to_string(row + 1) + " of " + left +
                                  " times column " + std::to_string(column + 1) + " of " + right;
         if (expected->is_equal(s.instance.value)) {
-          claims.push_back(
-              ResultMaker::claim(what, ClaimKind::instance, s.instance.position, Verdict::proved,
-                                 "it is " + context.show(expr::expand_or_keep(*expected)) + " as written"));
+          claims.push_back(ResultMaker::claim(
+              what, ClaimKind::instance, s.instance.position, Verdict::proved,
+              "it is " + context.show(expr::expand_or_keep(*expected)) + " as written"));
         } else {
           const trig::IdentityVerdict v = context.decide(s.instance.value, *expected);
-          ClaimResult c =
-              ResultMaker::claim(what, ClaimKind::instance, s.instance.position,
-                                 v.proved() ? Verdict::unproved : Verdict::refuted,
-                                 "row times column gives " + context.show(expr::expand_or_keep(*expected)) +
-                                     (v.proved() ? ", equal in value but not as written" : ""),
-                                 v.proved() ? std::nullopt : v.counterexample());
+          ClaimResult c = ResultMaker::claim(
+              what, ClaimKind::instance, s.instance.position,
+              v.proved() ? Verdict::unproved : Verdict::refuted,
+              "row times column gives " + context.show(expr::expand_or_keep(*expected)) +
+                  (v.proved() ? ", equal in value but not as written" : ""),
+              v.proved() ? std::nullopt : v.counterexample());
           ResultMaker::set_suggestion(c, context.show(expr::expand_or_keep(*expected)));
           claims.push_back(std::move(c));
         }
@@ -114,15 +120,16 @@ CheckedDerivation check_products(const Context& context,
     claims.push_back(ResultMaker::claim("instance = " + context.show(s.result.value),
                                         ClaimKind::simplification, s.result.position,
                                         context.decide(s.instance.value, s.result.value)));
-    if (s.product.text == d.rotation_matrix.text) {
+    if (of_rotation_matrix) {
       claims.push_back(reference_claim(context, reference, s.target.text, row, column,
                                        s.result.value, s.result.position));
-      matrix[row][column] = s.result.value;
+      if (ledger.last_was_first()) matrix[row][column] = s.result.value;
     }
     entries[s.product.text][row][column] = s.result.value;
     steps.push_back(ResultMaker::step(s.id.text, s.equation, s.target.text,
                                       context.show(s.result.value), s.position, std::move(claims)));
   }
+  setup.push_back(ledger.coverage());
   return ResultMaker::derivation(std::move(model), std::move(setup), std::move(steps), matrix);
 }
 

@@ -3,8 +3,24 @@
 #include <stdexcept>
 
 #include "kernel/result_maker.hpp"
+#include "trig/budget.hpp"
+#include "trig/internal_error.hpp"
+#include "trig/outside_fragment.hpp"
 
 namespace dc::kernel::detail {
+
+namespace {
+
+// The kernel's expected failures (over budget, outside the fragment) make the
+// reference UNPROVED; anything else propagates as the bug it is.
+void missing_reference(ReferenceMatrix& r, derivation::SourcePosition position,
+                       const std::string& why, std::vector<ClaimResult>& setup) {
+  r.missing = "the reference matrix (" + r.description + ") could not be computed: " + why;
+  setup.push_back(ResultMaker::claim("reference matrix", ClaimKind::setup, position,
+                                     Verdict::unproved, r.missing));
+}
+
+}  // namespace
 
 ReferenceMatrix reference_matrix(const Context& context, std::vector<ClaimResult>& setup) {
   ReferenceMatrix r;
@@ -21,17 +37,21 @@ ReferenceMatrix reference_matrix(const Context& context, std::vector<ClaimResult
     if (auto s = model.symbols->find(a.text)) angles.emplace_back(*s);
   }
   r.description = spec.sequence.text + " " + spec.convention.text + ", passive, in " + angle_names;
+  // The loader accepts only declared angles and axis letters: anything else
+  // is a bug, not a verdict.
+  if (angles.size() != spec.angles.size()) {
+    throw trig::InternalError("the reference names an angle the file does not declare");
+  }
   try {
-    if (angles.size() != spec.angles.size()) throw std::invalid_argument("unknown angle");
     const auto axes = methods::parse_sequence(spec.sequence.text);
     const auto convention = spec.convention.text == "extrinsic" ? methods::Convention::extrinsic
                                                                 : methods::Convention::intrinsic;
     trig::Budget budget = context.budget();
     r.matrix = methods::rotation_matrix(axes, angles, convention, budget);
-  } catch (const std::exception& e) {
-    r.missing = "the reference matrix (" + r.description + ") could not be computed: " + e.what();
-    setup.push_back(ResultMaker::claim("reference matrix", ClaimKind::setup, spec.position,
-                                       Verdict::unproved, r.missing));
+  } catch (const trig::BudgetExceeded& e) {
+    missing_reference(r, spec.position, e.what(), setup);
+  } catch (const trig::OutsideFragment& e) {
+    missing_reference(r, spec.position, e.what(), setup);
   }
   return r;
 }

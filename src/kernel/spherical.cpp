@@ -13,6 +13,8 @@
 #include "kernel/reference.hpp"
 #include "kernel/result_maker.hpp"
 #include "sphere/rules.hpp"
+#include "trig/budget.hpp"
+#include "trig/internal_error.hpp"
 #include "trig/normal_form.hpp"
 #include "trig/outside_fragment.hpp"
 
@@ -40,7 +42,9 @@ std::string SphericalChecker::simplified(const ex& e) const {
   try {
     trig::Budget budget = context_.budget();
     return context_.show(trig::simplify(e, budget));
-  } catch (const std::exception&) {
+  } catch (const trig::OutsideFragment&) {
+    return context_.show(e);
+  } catch (const trig::BudgetExceeded&) {
     return context_.show(e);
   }
 }
@@ -62,7 +66,11 @@ std::vector<ClaimResult> SphericalChecker::build() {
         construction_.add_rotated(p.name.text, p.rotate.text, p.about.text, p.angle->value, budget);
       }
     }
-  } catch (const std::exception& e) {
+  } catch (const sphere::BadConstruction& e) {
+    failure = e.what();
+  } catch (const trig::OutsideFragment& e) {
+    failure = e.what();
+  } catch (const trig::BudgetExceeded& e) {
     failure = e.what();
   }
   const std::string what = "construction of " + std::to_string(model_.points.size()) + " points";
@@ -120,14 +128,20 @@ const Claim* SphericalChecker::find_angle(const SphericalStep& s, const std::str
 std::optional<ex> SphericalChecker::side_value(const SphericalStep& s, const std::string& a,
                                                const std::string& b) const {
   if (dot(a, b).is_zero()) return right_angle;
-  const Claim* c = find_arc(s, a, b);
-  if (c == nullptr) return std::nullopt;
   // The side's true value, so that an angle is judged on its own and not
-  // on a wrong side next to it: the claim if it holds, else the value the
-  // kernel proves in its place (one slip away), else unknown.
-  if (arc_holds(a, b, c->value->value)) return c->value->value;
-  for (const ex& candidate : value_slips(c->value->value, angle_symbols()))
-    if (arc_holds(a, b, candidate)) return candidate;
+  // on a wrong side next to it: the step's claim if it holds, else the value
+  // the kernel proves in its place (one slip away), else a claim of the same
+  // side in another step that the construction proves, else unknown.
+  if (const Claim* c = find_arc(s, a, b)) {
+    if (arc_holds(a, b, c->value->value)) return c->value->value;
+    for (const ex& candidate : value_slips(c->value->value, angle_symbols()))
+      if (arc_holds(a, b, candidate)) return candidate;
+  }
+  for (const auto& other : model_.spherical_steps) {
+    if (&other == &s) continue;
+    if (const Claim* c = find_arc(other, a, b); c && arc_holds(a, b, c->value->value))
+      return c->value->value;
+  }
   return std::nullopt;
 }
 
@@ -168,8 +182,6 @@ ClaimResult SphericalChecker::check_angle(const SphericalStep& s, const Claim& c
       right ? "right angle " + label + " at " + vertex : "angle " + label + " = " + shown;
   const ClaimKind kind = right ? ClaimKind::right_angle : ClaimKind::angle;
 
-  // cos C sin a sin b = A.B - (A.C)(B.C), with a = CB and b = CA.
-  const ex numerator = dot(a, b) - dot(a, vertex) * dot(b, vertex);
   if (right) {
     const trig::IdentityVerdict v = context_.decide(dot(a, b), dot(a, vertex) * dot(b, vertex));
     ClaimResult claim =
@@ -181,35 +193,77 @@ ClaimResult SphericalChecker::check_angle(const SphericalStep& s, const Claim& c
     }
     return claim;
   }
-  const auto side_a = side_value(s, vertex, a);
-  const auto side_b = side_value(s, vertex, b);
-  if (!side_a || !side_b) {
-    return ResultMaker::claim(what, kind, c.position, Verdict::unproved,
-                              "to check an angle at " + vertex + " the step must claim the sides " +
-                                  arc_label(vertex, a) + " and " + arc_label(vertex, b) +
-                                  " with their right values");
-  }
-  const trig::IdentityVerdict v =
-      context_.decide(GiNaC::cos(value) * GiNaC::sin(*side_a) * GiNaC::sin(*side_b), numerator);
-  ClaimResult claim = ResultMaker::claim(
-      what, kind, c.position, v,
-      "cos(" + shown + ") sin " + arc_label(vertex, a) + " sin " + arc_label(vertex, b) +
-          " against the construction's " + arc_label(a, b) + " - " + arc_label(vertex, a) + "*" +
-          arc_label(vertex, b) + " cosines");
+  ClaimResult claim = angle_from_points(a, vertex, b, value, what, kind, c.position, s);
   ResultMaker::combine(claim, [&] {
     const RangeCheck r = check_range(value, shown, context_.box(), false);
     return ResultMaker::claim("", kind, c.position, r.verdict, r.message, r.witness);
   }());
-  // sin of the enclosing sides must be positive for the formula to give C.
-  for (const ex& side : {*side_a, *side_b}) {
-    const RangeCheck r = check_range(side, context_.show_angle(side), context_.box(), true);
-    ResultMaker::combine(claim,
-                         ResultMaker::claim("", kind, c.position, r.verdict, r.message, r.witness));
-  }
   if (claim.verdict() == Verdict::refuted) {
     if (auto fix = suggest_angle(s, c)) ResultMaker::set_suggestion(claim, *fix);
   }
   return claim;
+}
+
+// The angle at `vertex` between the great circles to a and b is `value`,
+// decided from the points (docs/derivation-format.md, "Angles"). With unit
+// vectors A, B, C and N = A.B - (A.C)(B.C) = (C x A).(C x B):
+//   cos C sin CA sin CB = N.
+// A right angle (cos value = 0) is N = 0. Otherwise, when both sides CA, CB
+// are known (claimed in the file and proved, or 90 degrees by a pole) and lie
+// strictly inside (0, 180) degrees, so that their sines are positive, the
+// identity cos(value) sin CA sin CB = N decides the angle exactly. Without
+// them, the squares (sin^2 CA = 1 - (A.C)^2 is a polynomial in the points)
+//   cos^2(value) (1 - (A.C)^2)(1 - (B.C)^2) = N^2
+// can only refute: where it fails the angle is neither value nor its
+// supplement (it cannot fail at a degenerate point, where both sides are 0),
+// and a polynomial identity that fails somewhere fails inside the domain.
+// Where it holds the angle is value or 180 - value: UNPROVED.
+ClaimResult SphericalChecker::angle_from_points(const std::string& a, const std::string& vertex,
+                                                const std::string& b, const ex& value,
+                                                const std::string& what, ClaimKind kind,
+                                                derivation::SourcePosition position,
+                                                const SphericalStep& s) const {
+  const ex numerator = dot(a, b) - dot(a, vertex) * dot(b, vertex);
+  const std::string cosines = "the construction's cos " + arc_label(a, b) + " - cos " +
+                              arc_label(vertex, a) + " cos " + arc_label(vertex, b);
+  const std::string shown = context_.show_angle(value);
+  if (context_.decide(GiNaC::cos(value), 0).proved()) {
+    return ResultMaker::claim(what, kind, position, context_.decide(numerator, 0),
+                              "a right angle at " + vertex + ": " + cosines + " must be 0");
+  }
+  const auto side_a = side_value(s, vertex, a);
+  const auto side_b = side_value(s, vertex, b);
+  if (side_a && side_b) {
+    ClaimResult claim = ResultMaker::claim(
+        what, kind, position,
+        context_.decide(GiNaC::cos(value) * GiNaC::sin(*side_a) * GiNaC::sin(*side_b), numerator),
+        "cos(" + shown + ") sin " + arc_label(vertex, a) + " sin " + arc_label(vertex, b) +
+            " against " + cosines);
+    // sin of the enclosing sides must be positive for the formula to give C.
+    for (const ex& side : {*side_a, *side_b}) {
+      const RangeCheck r = check_range(side, context_.show_angle(side), context_.box(), true);
+      ResultMaker::combine(claim,
+                           ResultMaker::claim("", kind, position, r.verdict, r.message, r.witness));
+    }
+    return claim;
+  }
+  const ex sin2_a = 1 - GiNaC::pow(dot(vertex, a), 2);
+  const ex sin2_b = 1 - GiNaC::pow(dot(vertex, b), 2);
+  const trig::IdentityVerdict squares =
+      context_.decide(GiNaC::pow(GiNaC::cos(value), 2) * sin2_a * sin2_b, GiNaC::pow(numerator, 2));
+  const std::string sides = arc_label(vertex, a) + " and " + arc_label(vertex, b);
+  if (squares.verdict() == Verdict::refuted) {
+    return ResultMaker::claim(what, kind, position, squares,
+                              "cos^2(" + shown + ") sin^2 " + arc_label(vertex, a) + " sin^2 " +
+                                  arc_label(vertex, b) + " against the square of " + cosines);
+  }
+  return ResultMaker::claim(what, kind, position, Verdict::unproved,
+                            squares.proved() ? "the construction gives the angle as " + shown +
+                                                   " or its supplement; claim the "
+                                                   "sides " +
+                                                   sides + " to tell which"
+                                             : "the angle could not be decided without the sides " +
+                                                   sides + ": " + squares.reason());
 }
 
 ClaimResult SphericalChecker::check_pole(const Claim& c) const {
@@ -235,12 +289,13 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
                                   const std::string& b, const std::string& vertex,
                                   std::vector<ClaimResult>& claims) const {
   const auto rule = sphere::rule_from_name(s.rule.text);
-  const auto instance_claim = [&](const std::optional<ex>& expected, const std::string& how) {
+  const auto instance_claim = [&](const std::optional<ex>& expected, const std::string& how,
+                                  Verdict without = Verdict::refuted) {
     const std::string what = "instance " + context_.show(s.instance.value) + " is the " +
                              s.rule.text + " rule applied to the claims";
     if (!expected) {
-      claims.push_back(ResultMaker::claim(what, ClaimKind::instance, s.instance.position,
-                                          Verdict::refuted, how));
+      claims.push_back(
+          ResultMaker::claim(what, ClaimKind::instance, s.instance.position, without, how));
       return;
     }
     if (expected->is_equal(s.instance.value)) {
@@ -276,13 +331,31 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
   switch (*rule) {
     case sphere::Rule::right_triangle: {
       const trig::IdentityVerdict v = context_.decide(dot(a, b), dot(vertex, a) * dot(vertex, b));
-      ClaimResult hypothesis = ResultMaker::claim(
-          "right angle at " + vertex + ", opposite the hypotenuse " + arc_label(a, b),
-          ClaimKind::hypothesis, s.rule.position, v,
-          "cos " + arc_label(a, b) + " = cos " + arc_label(vertex, a) + " cos " +
-              arc_label(vertex, b) + " in the construction");
+      const std::string what =
+          "right angle at " + vertex + ", opposite the hypotenuse " + arc_label(a, b);
+      ClaimResult hypothesis =
+          ResultMaker::claim(what, ClaimKind::hypothesis, s.rule.position, v,
+                             "cos " + arc_label(a, b) + " = cos " + arc_label(vertex, a) + " cos " +
+                                 arc_label(vertex, b) + " in the construction");
       if (hypothesis.verdict() == Verdict::refuted) {
         if (auto fix = suggest_rule(s, a, b, vertex)) ResultMaker::set_suggestion(hypothesis, *fix);
+      } else if (!states_right_angle(s, a, vertex, b)) {
+        // A true premise the step does not state is not a proof of the step.
+        hypothesis = ResultMaker::claim(
+            what, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
+            "the right angle at " + vertex + " is the rule's hypothesis but is not stated: add a " +
+                "right-angle claim" + (v.proved() ? " (the construction proves it)" : ""));
+        if (v.proved()) {
+          ResultMaker::set_suggestion(
+              hypothesis, "right-angle = [\"" + a + "\", \"" + vertex + "\", \"" + b + "\"]");
+        }
+        // A right angle claimed at the wrong vertex is the one mistake here.
+        for (const auto& c : claims) {
+          if (c.kind() == ClaimKind::right_angle && c.verdict() != Verdict::proved) {
+            ResultMaker::set_consequence(hypothesis, c.what());
+            break;
+          }
+        }
       }
       claims.push_back(std::move(hypothesis));
       const auto leg1 = side(vertex, a), leg2 = side(vertex, b);
@@ -298,7 +371,19 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
     }
     case sphere::Rule::law_of_cosines: {
       const Claim* angle = find_angle(s, vertex, a, b);
-      if (angle == nullptr || !same_pair(angle->points[0].text, angle->points[2].text, a, b)) {
+      if (angle == nullptr) {
+        // Not stated: the rule cannot be applied, but nothing claimed is false.
+        claims.push_back(ResultMaker::claim(
+            "the angle used is at " + vertex + ", opposite the side " + arc_label(a, b),
+            ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
+            "the angle at " + vertex + " between " + arc_label(vertex, a) + " and " +
+                arc_label(vertex, b) +
+                " is the rule's hypothesis but is not stated: add an angle claim",
+            std::nullopt, "angle = [\"" + a + "\", \"" + vertex + "\", \"" + b + "\"]"));
+        instance_claim(std::nullopt, "no angle at " + vertex + " is claimed", Verdict::unproved);
+        return;
+      }
+      if (!same_pair(angle->points[0].text, angle->points[2].text, a, b)) {
         claims.push_back(ResultMaker::claim(
             "the angle used is at " + vertex + ", opposite the side " + arc_label(a, b),
             ClaimKind::hypothesis, s.rule.position, Verdict::refuted,
@@ -336,23 +421,44 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
       const ex det = sphere::triple(construction_.point(a), construction_.point(b),
                                     construction_.point(vertex), budget);
       const trig::IdentityVerdict v = context_.decide(det, 0);
-      claims.push_back(ResultMaker::claim(
-          a + ", " + b + " and " + vertex + " lie on one great circle", ClaimKind::hypothesis,
-          s.rule.position, v, "det(" + a + ", " + b + ", " + vertex + ") = 0"));
+      const std::string circle = a + ", " + b + " and " + vertex + " lie on one great circle";
+      if (v.verdict() != Verdict::refuted && !states_great_circle(s, {a, b, vertex})) {
+        ClaimResult hypothesis = ResultMaker::claim(
+            circle, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
+            "that " + circle +
+                " is the rule's hypothesis but is not stated: add a pole claim whose equator "
+                "holds all three");
+        if (v.proved()) {
+          if (auto pole = pole_of(a, b, vertex)) {
+            ResultMaker::set_suggestion(hypothesis, "pole = \"" + *pole + "\", equator = [\"" + a +
+                                                        "\", \"" + b + "\", \"" + vertex + "\"]");
+          }
+        }
+        claims.push_back(std::move(hypothesis));
+      } else {
+        claims.push_back(ResultMaker::claim(circle, ClaimKind::hypothesis, s.rule.position, v,
+                                            "det(" + a + ", " + b + ", " + vertex + ") = 0"));
+      }
       const bool sum = *rule == sphere::Rule::arc_sum;
       // sum: AB = AC + CB; difference: AB = AC - BC (B between A and C),
       // with the roles of A and B taken whichever way the claims allow.
       std::optional<ex> expected;
+      std::optional<ex> arc;  // AC + CB or AC - BC, for the betweenness
       std::string how;
+      std::string order;
       for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, a}}) {
         const auto pc = side(p, vertex), qc = side(q, vertex);
         if (pc && qc) {
+          arc = sum ? *pc + *qc : *pc - *qc;
           expected = sum ? sphere::arc_sum(*pc, *qc) : sphere::arc_difference(*pc, *qc);
           how = std::string(sum ? "arcs add: " : "arcs subtract: ") + arc_label(a, b) + " = " +
                 arc_label(p, vertex) + (sum ? " + " : " - ") + arc_label(q, vertex);
+          order = sum ? vertex + " lies between " + p + " and " + q
+                      : q + " lies between " + p + " and " + vertex;
           if (expected->is_equal(s.instance.value)) break;
         }
       }
+      if (arc) claims.push_back(betweenness(s, a, b, *arc, order));
       if (!expected) {
         instance_claim(std::nullopt, "the step must claim the arcs " + arc_label(a, vertex) +
                                          " and " + arc_label(b, vertex));
@@ -361,19 +467,77 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
       }
       return;
     }
-    case sphere::Rule::law_of_cosines_for_angles:
-    case sphere::Rule::law_of_sines:
-      claims.push_back(ResultMaker::claim(
-          "rule " + s.rule.text, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
-          "this rule gives an angle or a sine, not the cosine of the target arc; the kernel "
-          "checks it only for steps whose target is an angle, which this format does not have "
-          "yet"));
-      return;
   }
 }
 
-StepResult SphericalChecker::check_step(const SphericalStep& s) const {
+// Whether the step claims the right angle at `vertex` between a and b: a
+// right-angle claim, or an angle claim of exactly 90 degrees.
+bool SphericalChecker::states_right_angle(const SphericalStep& s, const std::string& a,
+                                          const std::string& vertex, const std::string& b) const {
+  const Claim* c = find_angle(s, vertex, a, b);
+  if (c == nullptr || !same_pair(c->points[0].text, c->points[2].text, a, b)) return false;
+  return c->kind == Claim::Kind::right_angle || (c->value && c->value->value.is_equal(right_angle));
+}
+
+// Whether a pole claim of the step puts every one of `points` on its equator.
+bool SphericalChecker::states_great_circle(const SphericalStep& s,
+                                           const std::vector<std::string>& points) const {
+  for (const auto& c : s.claims) {
+    if (c.kind != Claim::Kind::pole) continue;
+    std::set<std::string> equator;
+    for (std::size_t i = 1; i < c.points.size(); ++i) equator.insert(c.points[i].text);
+    if (std::all_of(points.begin(), points.end(),
+                    [&](const std::string& p) { return equator.count(p) != 0; }))
+      return true;
+  }
+  return false;
+}
+
+// A point of the construction 90 degrees from each of a, b, c, if any.
+std::optional<std::string> SphericalChecker::pole_of(const std::string& a, const std::string& b,
+                                                     const std::string& c) const {
+  for (const auto& p : construction_.names()) {
+    if (p == a || p == b || p == c) continue;
+    if (context_.decide(dot(p, a), 0).proved() && context_.decide(dot(p, b), 0).proved() &&
+        context_.decide(dot(p, c), 0).proved())
+      return p;
+  }
+  return std::nullopt;
+}
+
+// The betweenness the arc rules assume (AB = AC + CB needs C between A and
+// B): stated by the step's claim of the arc AB with the value `arc`, which
+// is then itself checked against the construction as a side.
+ClaimResult SphericalChecker::betweenness(const SphericalStep& s, const std::string& a,
+                                          const std::string& b, const ex& arc,
+                                          const std::string& order) const {
+  const std::string shown = context_.show_angle(arc);
+  const Claim* claimed = find_arc(s, a, b);
+  if (claimed == nullptr) {
+    ClaimResult c = ResultMaker::claim(
+        order, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
+        "that " + order + " is the rule's hypothesis but is not stated: claim the arc " +
+            arc_label(a, b) + " = " + shown);
+    if (arc_holds(a, b, arc)) {
+      ResultMaker::set_suggestion(c,
+                                  "arc = [\"" + a + "\", \"" + b + "\"], value = '" + shown + "'");
+    }
+    return c;
+  }
+  // Another value for AB is checked as a side on its own; it does not state
+  // the order the rule needs.
+  const bool same = (claimed->value->value - arc).expand().is_zero();
+  return ResultMaker::claim(
+      order, ClaimKind::hypothesis, claimed->position, same ? Verdict::proved : Verdict::unproved,
+      same ? "the step claims the arc " + arc_label(a, b) + " = " + shown
+           : "the step claims the arc " + arc_label(a, b) + " = " +
+                 context_.show_angle(claimed->value->value) + ", not " + shown);
+}
+
+StepResult SphericalChecker::check_step(const SphericalStep& s,
+                                        std::optional<ClaimResult> structure) const {
   std::vector<ClaimResult> claims;
+  if (structure) claims.push_back(std::move(*structure));
   const std::string result_text = context_.show(s.result.value);
   if (!built_) {
     claims.push_back(ResultMaker::claim("construction", ClaimKind::structure, s.position,

@@ -17,7 +17,14 @@ class SphericalChecker {
   explicit SphericalChecker(const Context& context);
   /// Builds the construction and the reference matrix; returns setup claims.
   [[nodiscard]] std::vector<ClaimResult> build();
-  [[nodiscard]] StepResult check_step(const derivation::SphericalStep& s) const;
+  /// The entry the step derives: the one whose arc it computes when its arc
+  /// joins a new and an old axis (a wrong `target` label is its own failing
+  /// claim), else its target. At the target's position.
+  [[nodiscard]] derivation::Name derived_entry(const derivation::SphericalStep& s) const;
+  /// `structure` is the step's claim from the entry ledger, if any (a
+  /// second derivation of its target, say).
+  [[nodiscard]] StepResult check_step(const derivation::SphericalStep& s,
+                                      std::optional<ClaimResult> structure) const;
 
  private:
   [[nodiscard]] GiNaC::ex dot(const std::string& a, const std::string& b) const;
@@ -34,7 +41,21 @@ class SphericalChecker {
                                       const derivation::Claim& c) const;
   [[nodiscard]] ClaimResult check_angle(const derivation::SphericalStep& s,
                                         const derivation::Claim& c) const;
+  [[nodiscard]] ClaimResult angle_from_points(const std::string& a, const std::string& vertex,
+                                              const std::string& b, const GiNaC::ex& value,
+                                              const std::string& what, ClaimKind kind,
+                                              derivation::SourcePosition position,
+                                              const derivation::SphericalStep& s) const;
   [[nodiscard]] ClaimResult check_pole(const derivation::Claim& c) const;
+  [[nodiscard]] bool states_right_angle(const derivation::SphericalStep& s, const std::string& a,
+                                        const std::string& vertex, const std::string& b) const;
+  [[nodiscard]] bool states_great_circle(const derivation::SphericalStep& s,
+                                         const std::vector<std::string>& points) const;
+  [[nodiscard]] std::optional<std::string> pole_of(const std::string& a, const std::string& b,
+                                                   const std::string& c) const;
+  [[nodiscard]] ClaimResult betweenness(const derivation::SphericalStep& s, const std::string& a,
+                                        const std::string& b, const GiNaC::ex& arc,
+                                        const std::string& order) const;
   void check_rule(const derivation::SphericalStep& s, const std::string& a, const std::string& b,
                   const std::string& vertex, std::vector<ClaimResult>& claims) const;
 

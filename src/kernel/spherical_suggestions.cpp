@@ -8,7 +8,9 @@
 #include "kernel/corrections.hpp"
 #include "kernel/spherical.hpp"
 #include "sphere/rules.hpp"
+#include "trig/budget.hpp"
 #include "trig/normal_form.hpp"
+#include "trig/outside_fragment.hpp"
 
 namespace dc::kernel::detail {
 namespace {
@@ -54,12 +56,10 @@ bool SphericalChecker::arc_holds(const std::string& a, const std::string& b,
 bool SphericalChecker::angle_holds(const SphericalStep& s, const std::string& a,
                                    const std::string& vertex, const std::string& b,
                                    const ex& value) const {
-  const auto side_a = side_value(s, vertex, a), side_b = side_value(s, vertex, b);
-  if (!side_a || !side_b) return false;
   if (check_range(value, "", context_.box(), false).verdict != Verdict::proved) return false;
-  const ex numerator = dot(a, b) - dot(a, vertex) * dot(b, vertex);
-  return context_.decide(GiNaC::cos(value) * GiNaC::sin(*side_a) * GiNaC::sin(*side_b), numerator)
-      .proved();
+  // As check_angle decides it (angle_from_points): only a proof counts.
+  return angle_from_points(a, vertex, b, value, "", ClaimKind::angle, {1, 1}, s).verdict() ==
+         Verdict::proved;
 }
 
 std::optional<std::string> SphericalChecker::suggest_arc(const SphericalStep& s,
@@ -121,8 +121,10 @@ std::optional<std::string> SphericalChecker::suggest_result(const SphericalStep&
     trig::Budget budget = context_.budget();
     const ex normal = trig::simplify(s.instance.value, budget);
     if (context_.decide(s.instance.value, normal).proved()) return context_.show(normal);
-  } catch (const std::exception&) {
-    // Outside the fragment or over budget: no suggestion.
+  } catch (const trig::OutsideFragment&) {
+    // Outside the fragment: no suggestion.
+  } catch (const trig::BudgetExceeded&) {
+    // Over budget: no suggestion.
   }
   return std::nullopt;
 }
@@ -142,6 +144,10 @@ std::optional<std::string> SphericalChecker::suggest_rule(const SphericalStep& s
   if (context_.decide(s.instance.value, expected).proved())
     return std::string("rule = \"law-of-cosines\"");
   return std::nullopt;
+}
+
+derivation::Name SphericalChecker::derived_entry(const SphericalStep& s) const {
+  return {suggest_target(s).value_or(s.target.text), s.target.position};
 }
 
 std::optional<std::string> SphericalChecker::suggest_target(const SphericalStep& s) const {

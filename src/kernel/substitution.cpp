@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "expr/bounded_expand.hpp"
+#include "kernel/completeness.hpp"
 #include "kernel/reference.hpp"
 #include "kernel/result_maker.hpp"
 #include "methods/rotation.hpp"
@@ -92,6 +93,7 @@ CheckedDerivation check_substitution(const Context& context,
   std::array<std::array<std::optional<ex>, 3>, 3> matrix;
   std::vector<StepResult> steps;
   const auto& last = d.rotations.back().to;
+  EntryLedger ledger(d);  // each step derives a row: each row exactly once
   for (const auto& s : d.substitution_steps) {
     std::vector<ClaimResult> claims;
     // Substitute the rotations, last first, down to the original coordinates.
@@ -110,11 +112,17 @@ CheckedDerivation check_substitution(const Context& context,
     std::size_t row = 0;
     for (std::size_t i = 0; i < 3; ++i)
       if (last[i].text == s.defines.text) row = i;
+    for (std::size_t j = 0; j < 3; ++j) {
+      const derivation::Name entry{"a" + std::to_string(row + 1) + std::to_string(j + 1),
+                                   s.defines.position};
+      if (auto structure = ledger.record(s.id, entry)) claims.push_back(std::move(*structure));
+    }
     add_coefficient_claims(context, reference, s, row, claims, matrix[row]);
     steps.push_back(ResultMaker::step(s.id.text, s.equation, s.defines.text,
                                       context.show(s.expanded.value), s.position,
                                       std::move(claims)));
   }
+  setup.push_back(ledger.coverage());
   return ResultMaker::derivation(std::move(model), std::move(setup), std::move(steps), matrix);
 }
 

@@ -5,7 +5,7 @@
 namespace dc::sphere {
 
 void Construction::add_axis(const std::string& name, char axis) {
-  if (has(name)) throw std::invalid_argument("point '" + name + "' is defined twice");
+  if (has(name)) throw BadConstruction("point '" + name + "' is defined twice");
   points_.emplace(name, unit_axis(axis));
   order_.push_back(name);
 }
@@ -13,13 +13,13 @@ void Construction::add_axis(const std::string& name, char axis) {
 void Construction::add_rotated(const std::string& name, const std::string& of,
                                const std::string& about, const GiNaC::ex& angle,
                                trig::Budget& budget) {
-  if (has(name)) throw std::invalid_argument("point '" + name + "' is defined twice");
-  if (!has(of)) throw std::invalid_argument("unknown point '" + of + "'");
-  if (!has(about)) throw std::invalid_argument("unknown point '" + about + "'");
+  if (has(name)) throw BadConstruction("point '" + name + "' is defined twice");
+  if (!has(of)) throw BadConstruction("unknown point '" + of + "'");
+  if (!has(about)) throw BadConstruction("unknown point '" + about + "'");
   const Vector& k = point(about);
   // Every point is built as a unit vector; say so exactly rather than assume.
   if (!dot(k, k, budget).is_equal(GiNaC::ex(1))) {
-    throw std::invalid_argument("axis '" + about + "' is not a unit vector");
+    throw BadConstruction("axis '" + about + "' is not a unit vector");
   }
   points_.emplace(name, rotate(point(of), k, angle, budget));
   order_.push_back(name);

@@ -3,6 +3,7 @@
 // sphere, each an original axis or an earlier point turned about another.
 
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,13 +14,21 @@
 
 namespace dc::sphere {
 
+/// A construction the points of a loaded file cannot make: a name used
+/// twice, an unknown point, an axis that is not a unit vector. The kernel
+/// makes it an UNPROVED setup claim; any other exception is a bug.
+class BadConstruction : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 class Construction {
  public:
-  /// Adds an original axis ('x', 'y', 'z'). Throws std::invalid_argument for
+  /// Adds an original axis ('x', 'y', 'z'). Throws BadConstruction for
   /// a name already used or a bad axis letter.
   void add_axis(const std::string& name, char axis);
   /// Adds `of` turned counter-clockwise about `about` by `angle`. Throws
-  /// std::invalid_argument for unknown or reused names, or for an axis that
+  /// BadConstruction for unknown or reused names, or for an axis that
   /// is not a unit vector; trig::BudgetExceeded / OutsideFragment from the
   /// arithmetic.
   void add_rotated(const std::string& name, const std::string& of, const std::string& about,

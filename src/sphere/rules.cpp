@@ -6,13 +6,11 @@
 namespace dc::sphere {
 namespace {
 
-constexpr std::array<std::pair<Rule, std::string_view>, 6> names{{
+constexpr std::array<std::pair<Rule, std::string_view>, 4> names{{
     {Rule::right_triangle, "right-triangle"},
     {Rule::law_of_cosines, "law-of-cosines"},
     {Rule::arc_sum, "arc-sum"},
     {Rule::arc_difference, "arc-difference"},
-    {Rule::law_of_cosines_for_angles, "law-of-cosines-for-angles"},
-    {Rule::law_of_sines, "law-of-sines"},
 }};
 
 }  // namespace
@@ -41,16 +39,5 @@ GiNaC::ex law_of_cosines(const GiNaC::ex& side1, const GiNaC::ex& side2, const G
 GiNaC::ex arc_sum(const GiNaC::ex& ac, const GiNaC::ex& cb) { return GiNaC::cos(ac + cb); }
 
 GiNaC::ex arc_difference(const GiNaC::ex& ac, const GiNaC::ex& bc) { return GiNaC::cos(ac - bc); }
-
-GiNaC::ex law_of_cosines_for_angles(const GiNaC::ex& angle_b, const GiNaC::ex& angle_c,
-                                    const GiNaC::ex& side_a) {
-  return -GiNaC::cos(angle_b) * GiNaC::cos(angle_c) +
-         GiNaC::sin(angle_b) * GiNaC::sin(angle_c) * GiNaC::cos(side_a);
-}
-
-GiNaC::ex law_of_sines(const GiNaC::ex& side_a, const GiNaC::ex& angle_a,
-                       const GiNaC::ex& angle_b) {
-  return GiNaC::sin(side_a) * GiNaC::sin(angle_b) / GiNaC::sin(angle_a);
-}
 
 }  // namespace dc::sphere

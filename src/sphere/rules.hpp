@@ -1,6 +1,6 @@
 #pragma once
-// The rule catalogue: each rule is a formula for the cosine (or sine) of a
-// side or an angle of a spherical triangle, in terms of other sides and
+// The rule catalogue: each rule is a formula for the cosine of a side of a
+// spherical triangle (the step's target arc), in terms of other sides and
 // angles. The kernel checks that a step's written instance is the formula
 // applied to the step's claims, and each hypothesis against the geometry.
 
@@ -12,12 +12,10 @@
 namespace dc::sphere {
 
 enum class Rule {
-  right_triangle,             ///< cos c = cos a cos b, the right angle opposite c
-  law_of_cosines,             ///< cos a = cos b cos c + sin b sin c cos A
-  arc_sum,                    ///< AB = AC + CB, C between A and B on one great circle
-  arc_difference,             ///< AB = AC - BC, B between A and C on one great circle
-  law_of_cosines_for_angles,  ///< cos A = -cos B cos C + sin B sin C cos a
-  law_of_sines,               ///< sin b = sin a sin B / sin A
+  right_triangle,  ///< cos c = cos a cos b, the right angle opposite c
+  law_of_cosines,  ///< cos a = cos b cos c + sin b sin c cos A
+  arc_sum,         ///< AB = AC + CB, C between A and B on one great circle
+  arc_difference,  ///< AB = AC - BC, B between A and C on one great circle
 };
 
 /// The name used in derivation files ("right-triangle", ...), or nullopt.
@@ -33,12 +31,4 @@ enum class Rule {
 [[nodiscard]] GiNaC::ex arc_sum(const GiNaC::ex& ac, const GiNaC::ex& cb);
 /// cos(AC - BC).
 [[nodiscard]] GiNaC::ex arc_difference(const GiNaC::ex& ac, const GiNaC::ex& bc);
-/// cos of the angle opposite side `a`, from the other two angles and `a`.
-[[nodiscard]] GiNaC::ex law_of_cosines_for_angles(const GiNaC::ex& angle_b,
-                                                  const GiNaC::ex& angle_c,
-                                                  const GiNaC::ex& side_a);
-/// sin of the side opposite angle B, from side a, its opposite angle A, and B.
-[[nodiscard]] GiNaC::ex law_of_sines(const GiNaC::ex& side_a, const GiNaC::ex& angle_a,
-                                     const GiNaC::ex& angle_b);
-
 }  // namespace dc::sphere
