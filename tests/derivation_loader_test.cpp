@@ -496,7 +496,7 @@ TEST(DerivationLoader, UnknownTopLevelKeysNameTheMethodsKeys) {
             err("5:1",
                 "unknown key 'colour' at the top level of a spherical derivation; "
                 "expected one of: format, title, source, method, note, reference, angles, "
-                "axes, points, steps"));
+                "axes, points, steps, derives"));
 }
 
 TEST(DerivationLoader, MissingTopLevelKeysAreReportedAtTheStart) {
@@ -927,7 +927,7 @@ TEST(DerivationLoader, ProductFactorsAreMatricesOrEarlierProducts) {
             err("6:1",
                 "unknown key 'axes' at the top level of a matrix-product derivation; "
                 "expected one of: format, title, source, method, note, reference, angles, "
-                "rotation-matrix, matrices, products, steps"));
+                "rotation-matrix, matrices, products, derives, steps"));
 }
 
 // ------------------------------------------------------------------ substitution

@@ -458,7 +458,7 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
           if (expected->is_equal(s.instance.value)) break;
         }
       }
-      if (arc) claims.push_back(betweenness(s, a, b, *arc, order));
+      if (arc) claims.push_back(betweenness(s, a, b, *arc, order, claims));
       if (!expected) {
         instance_claim(std::nullopt, "the step must claim the arcs " + arc_label(a, vertex) +
                                          " and " + arc_label(b, vertex));
@@ -510,7 +510,8 @@ std::optional<std::string> SphericalChecker::pole_of(const std::string& a, const
 // is then itself checked against the construction as a side.
 ClaimResult SphericalChecker::betweenness(const SphericalStep& s, const std::string& a,
                                           const std::string& b, const ex& arc,
-                                          const std::string& order) const {
+                                          const std::string& order,
+                                          const std::vector<ClaimResult>& claims) const {
   const std::string shown = context_.show_angle(arc);
   const Claim* claimed = find_arc(s, a, b);
   if (claimed == nullptr) {
@@ -527,11 +528,19 @@ ClaimResult SphericalChecker::betweenness(const SphericalStep& s, const std::str
   // Another value for AB is checked as a side on its own; it does not state
   // the order the rule needs.
   const bool same = (claimed->value->value - arc).expand().is_zero();
-  return ResultMaker::claim(
+  ClaimResult c = ResultMaker::claim(
       order, ClaimKind::hypothesis, claimed->position, same ? Verdict::proved : Verdict::unproved,
       same ? "the step claims the arc " + arc_label(a, b) + " = " + shown
            : "the step claims the arc " + arc_label(a, b) + " = " +
                  context_.show_angle(claimed->value->value) + ", not " + shown);
+  // A wrong value of AB fails as a side; the order then follows from it.
+  for (const auto& side : claims) {
+    if (!same && side.kind() == ClaimKind::side && side.position() == claimed->position &&
+        side.verdict() != Verdict::proved) {
+      ResultMaker::set_consequence(c, side.what());
+    }
+  }
+  return c;
 }
 
 StepResult SphericalChecker::check_step(const SphericalStep& s,

@@ -55,7 +55,8 @@ class SphericalChecker {
                                                    const std::string& c) const;
   [[nodiscard]] ClaimResult betweenness(const derivation::SphericalStep& s, const std::string& a,
                                         const std::string& b, const GiNaC::ex& arc,
-                                        const std::string& order) const;
+                                        const std::string& order,
+                                        const std::vector<ClaimResult>& claims) const;
   void check_rule(const derivation::SphericalStep& s, const std::string& a, const std::string& b,
                   const std::string& vertex, std::vector<ClaimResult>& claims) const;
 
