@@ -299,6 +299,21 @@ TEST(KernelIssue13Corpus, MissingEntryFailsAtTheMethod) {
   EXPECT_EQ(coverage(d).message().rfind("a22 is not derived", 0), 0u);
 }
 
+// A CI proof of a directory fails, and says which file lacks which entry.
+TEST(KernelIssue13Corpus, VerifyOfADirectorySaysWhichFileLacksWhat) {
+  const test::TempDir dir;
+  (void)dir.file("complete.toml", test::read_text(test::source_path(spherical)));
+  (void)dir.file("missing.toml",
+                 test::read_text(test::source_path("tests/corpus/fail/missing-entry.toml")));
+  const test::RunResult r = test::run_derivcheck({"verify", dir.path()});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("missing.toml:7:10: REFUTED: the file derives each of the 9 entries of the "
+                       "matrix: a22 is not derived"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("complete.toml:7:10"), std::string::npos) << r.out;
+}
+
 TEST(KernelIssue13Corpus, UnstatedRightAngleLeavesItsStepUnproved) {
   const CheckedDerivation d = check_file("tests/corpus/fail/unstated-right-angle.toml");
   EXPECT_EQ(d.verdict(), Verdict::unproved);

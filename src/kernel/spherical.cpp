@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "expr/bounded_expand.hpp"
 #include "kernel/corrections.hpp"
 #include "kernel/reference.hpp"
 #include "kernel/result_maker.hpp"
@@ -527,7 +528,9 @@ ClaimResult SphericalChecker::betweenness(const SphericalStep& s, const std::str
   }
   // Another value for AB is checked as a side on its own; it does not state
   // the order the rule needs.
-  const bool same = (claimed->value->value - arc).expand().is_zero();
+  // The claimed value is the user's: expand it within the bound.
+  const auto difference = expr::bounded_expand(claimed->value->value - arc);
+  const bool same = difference && difference->is_zero();
   ClaimResult c = ResultMaker::claim(
       order, ClaimKind::hypothesis, claimed->position, same ? Verdict::proved : Verdict::unproved,
       same ? "the step claims the arc " + arc_label(a, b) + " = " + shown
