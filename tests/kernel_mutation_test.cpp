@@ -143,7 +143,10 @@ class Harness {
         Expression& e = access(*copy);
         e.text = text;
         try {
-          e.value = expr::parse_expression(text, *copy->symbols);
+          // Value and written tree together: the kernel reads both.
+          expr::Parsed parsed = expr::parse_written(text, *copy->symbols);
+          e.value = parsed.value;
+          e.written = parsed.syntax;
         } catch (const expr::SourceError&) {
           count(t, where + ": " + text, Outcome::killed);  // rejected as bad input
           continue;

@@ -118,7 +118,10 @@ TEST(KernelTeaching, EverySignOfAClaimedSideIsPinpointedAndFixed) {
         auto copy = std::make_shared<derivation::Derivation>(model);
         auto& value = *copy->spherical_steps[si].claims[ci].value;
         value.text = mutated;
-        value.value = expr::parse_expression(mutated, *copy->symbols);
+        // Value and written tree together: the kernel reads both.
+        expr::Parsed parsed = expr::parse_written(mutated, *copy->symbols);
+        value.value = parsed.value;
+        value.written = parsed.syntax;
         const CheckedDerivation d = check(copy);
         const StepResult& step = d.steps()[si];
         EXPECT_NE(step.verdict(), Verdict::proved) << mutated;

@@ -1,6 +1,7 @@
 #include "expr/syntax.hpp"
 
 #include <stdexcept>
+#include <unordered_map>
 
 namespace dc::expr {
 namespace {
@@ -10,11 +11,20 @@ using Kind = SyntaxNode::Kind;
 
 cln::cl_RA rational_of(const GiNaC::numeric& n) { return cln::the<cln::cl_RA>(n.to_cl_N()); }
 
-// Not memoized: which subexpressions GiNaC shares differs from run to run,
-// and the modular check charges its budget per node, which must not.
+// Memoized by GiNaC object, so a shared subexpression (a product of many
+// rotations is a DAG) becomes one shared subtree; `alive_` keeps every key's
+// object alive. Which subexpressions GiNaC shares differs from run to run, so
+// the modular check charges no work for such trees (their position is 0).
 class Reader {
  public:
-  SyntaxTree read(const ex& e) { return build(e); }
+  SyntaxTree read(const ex& e) {
+    const GiNaC::basic* key = &GiNaC::ex_to<GiNaC::basic>(e);
+    if (auto found = memo_.find(key); found != memo_.end()) return found->second;
+    alive_.push_back(e);
+    SyntaxTree s = build(e);
+    memo_.emplace(key, s);
+    return s;
+  }
 
  private:
   SyntaxTree build(const ex& e) {
@@ -66,6 +76,9 @@ class Reader {
     }
     throw std::invalid_argument("not a number, symbol, sum, product, power or trig function");
   }
+
+  std::unordered_map<const GiNaC::basic*, SyntaxTree> memo_;
+  std::vector<ex> alive_;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "expr/printer.hpp"
+#include "trig/internal_error.hpp"
 
 namespace dc::kernel::detail {
 namespace {
@@ -41,7 +42,14 @@ trig::IdentityVerdict Context::decide(const GiNaC::ex& lhs, const GiNaC::ex& rhs
 namespace {
 // What was written, or (for an expression not read from a file) GiNaC's form.
 expr::Parsed as_written(const derivation::Expression& e) {
-  if (e.written) return expr::Parsed{e.value, e.written};
+  if (e.written) {
+    // A model whose tree is not its value's (edited after loading) would
+    // give the two checks different expressions.
+    if (!e.written->value.is_equal(e.value)) {
+      throw trig::InternalError("the written tree of '" + e.text + "' is not its value");
+    }
+    return expr::Parsed{e.value, e.written};
+  }
   return expr::parsed_of(e.value);
 }
 }  // namespace

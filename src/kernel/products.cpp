@@ -42,7 +42,7 @@ CheckedDerivation check_products(const Context& context,
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 3; ++j) {
         stated[i][j] = m.entries[i][j].value;
-        const trig::IdentityVerdict v = context.decide(m.entries[i][j].value, expected[i][j]);
+        const trig::IdentityVerdict v = context.decide(m.entries[i][j], expected[i][j]);
         if (!v.proved()) {
           ClaimResult entry = ResultMaker::claim(
               "", ClaimKind::setup, m.entries[i][j].position, v,
@@ -105,7 +105,7 @@ CheckedDerivation check_products(const Context& context,
               what, ClaimKind::instance, s.instance.position, Verdict::proved,
               "it is " + context.show(expr::expand_or_keep(*expected)) + " as written"));
         } else {
-          const trig::IdentityVerdict v = context.decide(s.instance.value, *expected);
+          const trig::IdentityVerdict v = context.decide(s.instance, *expected);
           ClaimResult c = ResultMaker::claim(
               what, ClaimKind::instance, s.instance.position,
               v.proved() ? Verdict::unproved : Verdict::refuted,
@@ -119,7 +119,7 @@ CheckedDerivation check_products(const Context& context,
     }
     claims.push_back(ResultMaker::claim("instance = " + context.show(s.result.value),
                                         ClaimKind::simplification, s.result.position,
-                                        context.decide(s.instance.value, s.result.value)));
+                                        context.decide(s.instance, s.result)));
     if (of_rotation_matrix) {
       claims.push_back(reference_claim(context, reference, s.target.text, row, column,
                                        s.result.value, s.result.position));

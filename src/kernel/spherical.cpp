@@ -305,7 +305,7 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
                                           how + " gives " + context_.show(*expected)));
       return;
     }
-    const trig::IdentityVerdict v = context_.decide(s.instance.value, *expected);
+    const trig::IdentityVerdict v = context_.decide(s.instance, *expected);
     ClaimResult c = ResultMaker::claim(
         what, ClaimKind::instance, s.instance.position,
         v.proved() ? Verdict::unproved : Verdict::refuted,
@@ -603,7 +603,7 @@ StepResult SphericalChecker::check_step(const SphericalStep& s,
   const std::string instance_text = context_.show(s.instance.value);
   ClaimResult simplification = ResultMaker::claim(
       "instance " + instance_text + " = " + result_text, ClaimKind::simplification,
-      s.result.position, context_.decide(s.instance.value, s.result.value));
+      s.result.position, context_.decide(s.instance, s.result));
   if (simplification.verdict() == Verdict::refuted) {
     if (auto fix = suggest_result(s)) ResultMaker::set_suggestion(simplification, *fix);
   }
@@ -611,7 +611,7 @@ StepResult SphericalChecker::check_step(const SphericalStep& s,
   const ex cosine = dot(new_axis, old_axis);
   claims.push_back(ResultMaker::claim(
       "result = cos " + arc_label(new_axis, old_axis) + " in the construction", ClaimKind::geometry,
-      s.result.position, context_.decide(s.result.value, cosine),
+      s.result.position, context_.decide(s.result, cosine),
       "the construction gives " + context_.show(cosine)));
   claims.push_back(reference_claim(context_, reference_, s.target.text,
                                    static_cast<std::size_t>(row), static_cast<std::size_t>(column),

@@ -51,7 +51,7 @@ void add_coefficient_claims(const Context& context, const ReferenceMatrix& refer
     linear += coefficients[j] * c;
   }
   claims.push_back(ResultMaker::claim(what, ClaimKind::structure, s.expanded.position,
-                                      context.decide(s.expanded.value, linear)));
+                                      context.decide(s.expanded, linear)));
   for (std::size_t j = 0; j < 3; ++j) {
     const std::string target = "a" + std::to_string(row + 1) + std::to_string(j + 1);
     claims.push_back(reference_claim(context, reference, target, row, j, coefficients[j],
@@ -80,7 +80,7 @@ CheckedDerivation check_substitution(const Context& context,
       ClaimResult claim = ResultMaker::claim(
           name.text + " = " + context.show(value.value) + " is the rotation of axes about " +
               std::string(1, r.axis) + " by " + context.show(r.angle.value),
-          ClaimKind::setup, value.position, context.decide(value.value, expected),
+          ClaimKind::setup, value.position, context.decide(value, expected),
           "plane analytic geometry gives " + name.text + " = " + context.show(expr::expand_or_keep(expected)));
       if (claim.verdict() != Verdict::proved) {
         ResultMaker::set_suggestion(claim, context.show(expr::expand_or_keep(expected)));

@@ -1,4 +1,7 @@
 #pragma once
+#ifndef DC_KERNEL_INTERNAL
+#error "a kernel-internal header: only src/kernel includes it (src/kernel/CMakeLists.txt)"
+#endif
 // Internal to the kernel: the kernel checks the shape of the model it is
 // given before indexing into it. The loader guarantees this shape for every
 // file it accepts, so a malformed model is a bug in derivcheck (exit 70),

@@ -1,4 +1,7 @@
 #pragma once
+#ifndef DC_KERNEL_INTERNAL
+#error "a kernel-internal header: only src/kernel includes it (src/kernel/CMakeLists.txt)"
+#endif
 // Internal to the kernel: a derivation of the rotation matrix derives each
 // entry a_ij exactly once, or exactly the subset it declares with
 // `derives = [...]` (docs/derivation-format.md). A missing entry, a second
