@@ -100,11 +100,16 @@ nlohmann::json to_json(const trig::IdentityVerdict& v, const ProveOptions& o,
   }
   if (const auto& c = v.counterexample()) {
     nlohmann::json angles = nlohmann::json::object();
-    for (const auto& a : c->angles) angles[a.name] = a.degrees;
+    nlohmann::json exact_values = nlohmann::json::object();
+    for (const auto& a : c->angles) {
+      angles[a.name] = a.degrees;
+      if (!a.exact_degrees) exact_values[a.name] = a.exact_value;
+    }
     j["counterexample"] = {{"degrees", angles},
                            {"left", c->left_value},
                            {"right", c->right_value},
-                           {"exact", c->exact}};
+                           {"exact", c->exact},
+                           {"exact_values", exact_values}};
   }
   if (v.left_normal_form() && v.right_normal_form()) {
     j["normal_forms"] = {{"left", show_fraction(*v.left_normal_form(), symbols)},
