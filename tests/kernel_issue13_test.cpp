@@ -372,3 +372,33 @@ TEST_F(KernelMalformedModel, AProductStepOutsideTheMatrixIsAnInternalError) {
 
 }  // namespace
 }  // namespace dc::kernel
+
+namespace dc::kernel {
+namespace {
+
+// A true angle that is not 90 degrees, with neither enclosing side claimed
+// anywhere in the file: the kernel finds the sides in the construction
+// (90deg - kappa and omega, proved like claims), so the angle is decided
+// exactly, and its supplement is refuted rather than left UNPROVED.
+TEST(KernelAngles, ATrueObliqueAngleWithNoSideClaimedAnywhereIsProvedAndItsSupplementRefuted) {
+  const std::string small =
+      test::read_text(test::source_path("tests/golden/small-derivation.toml"));
+  const auto with_angle = [&](const std::string& value) {
+    return replaced(small, "[[steps.claims]]\nright-angle = [\"x\", \"x*'\", \"x*\"]\n",
+                    "[[steps.claims]]\nangle = [\"x\", \"y*'\", \"y*\"]\nvalue = '" + value +
+                        "'\nwhy = \"test\"\n\n[[steps.claims]]\nright-angle = [\"x\", \"x*'\", "
+                        "\"x*\"]\n");
+  };
+  const CheckedDerivation proved = check_text(with_angle("90deg - phi"));
+  const ClaimResult* c = claim_of(proved, "a11", "angle xy*'y* = 90deg - phi");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->verdict(), Verdict::proved) << c->message();
+  const CheckedDerivation refuted = check_text(with_angle("90deg + phi"));
+  const ClaimResult* d = claim_of(refuted, "a11", "angle xy*'y* = 90deg + phi");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->verdict(), Verdict::refuted) << d->message();
+  EXPECT_TRUE(d->counterexample());
+}
+
+}  // namespace
+}  // namespace dc::kernel

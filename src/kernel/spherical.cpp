@@ -143,6 +143,28 @@ std::optional<ex> SphericalChecker::side_value(const SphericalStep& s, const std
     if (const Claim* c = find_arc(other, a, b); c && arc_holds(a, b, c->value->value))
       return c->value->value;
   }
+  return side_from_construction(a, b);
+}
+
+std::optional<ex> SphericalChecker::side_from_construction(const std::string& a,
+                                                           const std::string& b) const {
+  // 3 * 3^n candidates: searched for at most three angle symbols.
+  constexpr std::size_t max_symbols = 3;
+  const std::vector<GiNaC::symbol> symbols = angle_symbols();
+  if (symbols.size() > max_symbols) return std::nullopt;
+  std::vector<ex> sums{0};
+  for (const GiNaC::symbol& symbol : symbols) {
+    std::vector<ex> next;
+    for (const ex& sum : sums)
+      for (const int sign : {0, 1, -1}) next.push_back(sum + sign * symbol);
+    sums = std::move(next);
+  }
+  for (const int quarter_turns : {1, 0, 2}) {
+    for (const ex& sum : sums) {
+      const ex candidate = quarter_turns * right_angle + sum;
+      if (arc_holds(a, b, candidate)) return candidate;
+    }
+  }
   return std::nullopt;
 }
 
@@ -210,7 +232,8 @@ ClaimResult SphericalChecker::check_angle(const SphericalStep& s, const Claim& c
 // vectors A, B, C and N = A.B - (A.C)(B.C) = (C x A).(C x B):
 //   cos C sin CA sin CB = N.
 // A right angle (cos value = 0) is N = 0. Otherwise, when both sides CA, CB
-// are known (claimed in the file and proved, or 90 degrees by a pole) and lie
+// are known (claimed in the file and proved, 90 degrees by a pole, or found
+// in the construction as k*90deg +- angle symbols and proved) and lie
 // strictly inside (0, 180) degrees, so that their sines are positive, the
 // identity cos(value) sin CA sin CB = N decides the angle exactly. Without
 // them, the squares (sin^2 CA = 1 - (A.C)^2 is a polynomial in the points)
@@ -601,18 +624,18 @@ StepResult SphericalChecker::check_step(const SphericalStep& s,
   if (in_triangle) check_rule(s, a, b, others.front(), claims);
 
   const std::string instance_text = context_.show(s.instance.value);
-  ClaimResult simplification = ResultMaker::claim(
-      "instance " + instance_text + " = " + result_text, ClaimKind::simplification,
-      s.result.position, context_.decide(s.instance, s.result));
+  ClaimResult simplification = ResultMaker::claim("instance " + instance_text + " = " + result_text,
+                                                  ClaimKind::simplification, s.result.position,
+                                                  context_.decide(s.instance, s.result));
   if (simplification.verdict() == Verdict::refuted) {
     if (auto fix = suggest_result(s)) ResultMaker::set_suggestion(simplification, *fix);
   }
   claims.push_back(std::move(simplification));
   const ex cosine = dot(new_axis, old_axis);
-  claims.push_back(ResultMaker::claim(
-      "result = cos " + arc_label(new_axis, old_axis) + " in the construction", ClaimKind::geometry,
-      s.result.position, context_.decide(s.result, cosine),
-      "the construction gives " + context_.show(cosine)));
+  claims.push_back(
+      ResultMaker::claim("result = cos " + arc_label(new_axis, old_axis) + " in the construction",
+                         ClaimKind::geometry, s.result.position, context_.decide(s.result, cosine),
+                         "the construction gives " + context_.show(cosine)));
   claims.push_back(reference_claim(context_, reference_, s.target.text,
                                    static_cast<std::size_t>(row), static_cast<std::size_t>(column),
                                    s.result.value, s.result.position));

@@ -37,6 +37,11 @@ class SphericalChecker {
   [[nodiscard]] const derivation::Claim* find_angle(const derivation::SphericalStep& s,
                                                     const std::string& vertex, const std::string& a,
                                                     const std::string& b) const;
+  /// The side AB as the construction gives it, when it is k*90deg plus or
+  /// minus some of the angle symbols (the sides of the paper's triangles):
+  /// proved like a claim (cosine and range), so a search, not an assumption.
+  [[nodiscard]] std::optional<GiNaC::ex> side_from_construction(const std::string& a,
+                                                                const std::string& b) const;
   [[nodiscard]] std::optional<GiNaC::ex> side_value(const derivation::SphericalStep& s,
                                                     const std::string& a,
                                                     const std::string& b) const;
