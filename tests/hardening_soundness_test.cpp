@@ -42,17 +42,6 @@ constexpr int identity_cases = 600;
 constexpr int step_cases = 90;
 #endif
 
-using Random = std::mt19937;
-
-int uniform(Random& random, int low, int high) {
-  return std::uniform_int_distribution<int>(low, high)(random);
-}
-
-template <typename T>
-const T& pick(Random& random, const std::vector<T>& items) {
-  return items[static_cast<std::size_t>(uniform(random, 0, static_cast<int>(items.size()) - 1))];
-}
-
 bool is_identifier_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }

@@ -26,17 +26,6 @@ constexpr int property_cases = 40;
 constexpr int property_cases = 200;
 #endif
 
-using Random = std::mt19937;
-
-int uniform(Random& random, int low, int high) {
-  return std::uniform_int_distribution<int>(low, high)(random);
-}
-
-template <typename T>
-const T& pick(Random& random, const std::vector<T>& items) {
-  return items[static_cast<std::size_t>(uniform(random, 0, static_cast<int>(items.size()) - 1))];
-}
-
 // A rational-linear angle in x, y, z plus a multiple of 15 degrees, in
 // parentheses: "(2*x/3 - y + 45deg)".
 std::string random_angle(Random& random) {

@@ -32,6 +32,20 @@ std::string show_fraction(const trig::NormalForm& f, const expr::SymbolTable& sy
   return "(" + show(f.numerator, symbols) + ")/(" + show(f.denominator, symbols) + ")";
 }
 
+// "  side conditions: a != 0, b != 0", nothing when there are none.
+void print_conditions(std::ostream& out, const char* label,
+                      const std::vector<GiNaC::ex>& conditions, const char* relation,
+                      const expr::SymbolTable& symbols) {
+  if (conditions.empty()) return;
+  out << "  " << label << ":";
+  const char* separator = " ";
+  for (const auto& c : conditions) {
+    out << separator << show(c, symbols) << relation;
+    separator = ", ";
+  }
+  out << '\n';
+}
+
 void print_text(std::ostream& out, const trig::IdentityVerdict& v, const ProveOptions& o,
                 const expr::SymbolTable& symbols) {
   out << trig::to_string(v.verdict()) << ": " << o.lhs << " = " << o.rhs << '\n';
@@ -64,24 +78,8 @@ void print_text(std::ostream& out, const trig::IdentityVerdict& v, const ProveOp
           << show(*v.difference(), symbols) << '\n';
     }
   }
-  if (!v.side_conditions().empty()) {
-    out << "  side conditions:";
-    const char* separator = " ";
-    for (const auto& s : v.side_conditions()) {
-      out << separator << show(s, symbols) << " != 0";
-      separator = ", ";
-    }
-    out << '\n';
-  }
-  if (!v.radicand_conditions().empty()) {
-    out << "  real where:";
-    const char* separator = " ";
-    for (const auto& s : v.radicand_conditions()) {
-      out << separator << show(s, symbols) << " >= 0";
-      separator = ", ";
-    }
-    out << '\n';
-  }
+  print_conditions(out, "side conditions", v.side_conditions(), " != 0", symbols);
+  print_conditions(out, "real where", v.radicand_conditions(), " >= 0", symbols);
   out << (v.verdict() == trig::Verdict::unproved ? "  why: " : "  how: ") << v.reason() << '\n';
 }
 

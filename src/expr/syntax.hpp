@@ -38,6 +38,12 @@ struct SyntaxNode {
     tan,
     sqrt,
   };
+  SyntaxNode() = default;
+  SyntaxNode(const SyntaxNode&) = default;
+  SyntaxNode& operator=(const SyntaxNode&) = default;
+  /// Frees deep trees without deep recursion.
+  ~SyntaxNode();
+
   Kind kind = Kind::number;
   /// Where the node's text starts; {0, 0} for a node the kernel built.
   SourcePosition position{0, 0};

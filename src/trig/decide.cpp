@@ -47,7 +47,20 @@ std::vector<GiNaC::ex> sorted(std::vector<GiNaC::ex> conditions) {
 std::vector<GiNaC::ex> side_conditions(const WrittenDomain& domain,
                                        const std::vector<GiNaC::ex>& from_normal_form) {
   std::vector<GiNaC::ex> all;
-  for (const auto& c : domain.divisors) all.push_back(c.value);
+  // A nonzero numeric factor does not change where a divisor vanishes:
+  // 2*sin(x) != 0 is sin(x) != 0.
+  for (const auto& c : domain.divisors) {
+    GiNaC::ex divisor = c.value;
+    if (GiNaC::is_a<GiNaC::mul>(divisor)) {
+      for (std::size_t i = 0; i < divisor.nops(); ++i) {
+        if (GiNaC::is_a<GiNaC::numeric>(divisor.op(i))) {
+          divisor = divisor / divisor.op(i);
+          break;
+        }
+      }
+    }
+    all.push_back(divisor);
+  }
   for (const auto& c : from_normal_form) all.push_back(c);
   const expr::SymbolTable by_name;
   std::vector<GiNaC::ex> unique;

@@ -2,6 +2,7 @@
 // Helpers shared by the test programs: run a built binary and capture its
 // output, and locate files in the source tree.
 
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -52,5 +53,17 @@ class TempDir {
  private:
   std::string path_;
 };
+
+/// Random choices for property tests: seeded, so every run is the same.
+using Random = std::mt19937;
+
+inline int uniform(Random& random, int low, int high) {
+  return std::uniform_int_distribution<int>(low, high)(random);
+}
+
+template <typename T>
+const T& pick(Random& random, const std::vector<T>& items) {
+  return items[static_cast<std::size_t>(uniform(random, 0, static_cast<int>(items.size()) - 1))];
+}
 
 }  // namespace dc::test
