@@ -44,9 +44,15 @@ TEST_F(ExprBoundedExpand, BoundIsNeverBelowTheTermsGiNaCMakes) {
     for (int k = 0; k < 4; ++k) {
       const std::string other = atoms[random() % 8];
       switch (random() % 3) {
-        case 0: text = "(" + text + " + " + other + ")"; break;
-        case 1: text = "(" + text + ")*" + other; break;
-        default: text = "(" + text + ")^" + std::to_string(random() % 4 + 1); break;
+        case 0:
+          text = "(" + text + " + " + other + ")";
+          break;
+        case 1:
+          text = "(" + text + ")*" + other;
+          break;
+        default:
+          text = "(" + text + ")^" + std::to_string(random() % 4 + 1);
+          break;
       }
     }
     const GiNaC::ex e = parse(text);

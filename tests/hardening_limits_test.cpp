@@ -505,8 +505,8 @@ TEST(HardeningLimits, TotalWorkAtJustUnderAndOverWhatTheFileNeeds) {
   EXPECT_EQ(
       run_derivcheck({"verify", "--max-total-work", std::to_string(needed + 1), golden}).exit_code,
       0);
-  EXPECT_EQ(run_derivcheck({"verify", "--max-total-work", std::to_string(needed), golden}).exit_code,
-            0);
+  EXPECT_EQ(
+      run_derivcheck({"verify", "--max-total-work", std::to_string(needed), golden}).exit_code, 0);
   const std::string under = std::to_string(needed - 1);
   const RunResult r = run_derivcheck({"verify", "--max-total-work", under, golden});
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -565,8 +565,8 @@ TEST(HardeningLimits, TotalWorkOfTheComparisonIsNamedAsSuch) {
   std::vector<kernel::CheckedDerivation> checked;
   for (const char* file : {"derivations/harris-1962-matrix-product.toml",
                            "derivations/harris-1962-substitution.toml"}) {
-    checked.push_back(kernel::check(std::make_shared<derivation::Derivation>(
-        derivation::load_file(source_path(file)))));
+    checked.push_back(kernel::check(
+        std::make_shared<derivation::Derivation>(derivation::load_file(source_path(file)))));
   }
   kernel::CheckOptions options;
   options.total_work_units = 1;
@@ -624,7 +624,8 @@ TEST(HardeningLimits, ExpansionOfAPowerOfASumIsBoundedEverywhere) {
   const TempDir dir;
   const std::string spherical_result = dir.file("result.toml", with_first_result(huge_power));
   const std::string spherical_side = dir.file(
-      "side.toml", replaced(small_derivation(), "value = '90deg - phi'", "value = '" + huge_power + "'"));
+      "side.toml",
+      replaced(small_derivation(), "value = '90deg - phi'", "value = '" + huge_power + "'"));
   const std::string substitution = dir.file(
       "substitution.toml",
       replaced(read_text(source_path("derivations/harris-1962-substitution.toml")),

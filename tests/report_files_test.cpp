@@ -4,6 +4,8 @@
 // is replaced, an old figure that is a link is removed without touching
 // what it points to, and every byte of a large file arrives.
 
+#include "report/report_files.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -14,7 +16,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "report/report_files.hpp"
 #include "support/test_support.hpp"
 
 namespace dc::test {
@@ -56,8 +57,7 @@ TEST(ReportFiles, ASymlinkedNestedDirectoryIsRefusedTooAndNamed) {
   fs::create_directories(outside);
   fs::create_directories(out + "/a");
   fs::create_symlink(outside, out + "/a/b");
-  EXPECT_THAT(write_error({{"a/b/c.txt", "c"}}, out),
-              HasSubstr(out + "/a/b: is a symbolic link"));
+  EXPECT_THAT(write_error({{"a/b/c.txt", "c"}}, out), HasSubstr(out + "/a/b: is a symbolic link"));
   EXPECT_TRUE(tree(outside).empty());
 }
 

@@ -44,8 +44,8 @@ int run_quietly(std::vector<std::string> argv, const report::Fd& directory) {
   if (pid == 0) {
     // In the child only plain system calls until exec: nothing that allocates.
     const int null = ::open("/dev/null", O_RDWR);
-    if (null < 0 || ::fchdir(directory.get()) != 0 || ::dup2(null, 0) < 0 ||
-        ::dup2(null, 1) < 0 || ::dup2(null, 2) < 0) {
+    if (null < 0 || ::fchdir(directory.get()) != 0 || ::dup2(null, 0) < 0 || ::dup2(null, 1) < 0 ||
+        ::dup2(null, 2) < 0) {
       ::_exit(127);
     }
     if (null > 2) ::close(null);
@@ -115,11 +115,11 @@ Pdf build_pdf(const report::ReportFiles& files, const std::string& out) {
       // A figure that does not convert is a box with its name in the PDF.
       run_quietly({"rsvg-convert", "-f", "pdf", "-o", pdf, relative}, scratch.fd());
     }
-    const int rc =
-        run_quietly({"latexmk", "-pdf", "-interaction=nonstopmode", "derivation.tex"}, scratch.fd());
-    if (rc != 0 || report::entry_kind_at(scratch.fd().get(), "derivation.pdf",
-                                         scratch.path() + "/derivation.pdf") !=
-                       report::EntryKind::regular) {
+    const int rc = run_quietly({"latexmk", "-pdf", "-interaction=nonstopmode", "derivation.tex"},
+                               scratch.fd());
+    if (rc != 0 ||
+        report::entry_kind_at(scratch.fd().get(), "derivation.pdf",
+                              scratch.path() + "/derivation.pdf") != report::EntryKind::regular) {
       return {std::nullopt, failed};
     }
     return {report::read_file_at(scratch.fd().get(), "derivation.pdf",

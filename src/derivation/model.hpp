@@ -14,8 +14,8 @@
 #include <ginac/ginac.h>
 
 #include "expr/source_position.hpp"
-#include "expr/syntax.hpp"
 #include "expr/symbol_table.hpp"
+#include "expr/syntax.hpp"
 
 namespace dc::derivation {
 

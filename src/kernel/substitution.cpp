@@ -36,11 +36,11 @@ void add_coefficient_claims(const Context& context, const ReferenceMatrix& refer
                            d.coordinates[1].text + ", " + d.coordinates[2].text;
   const std::optional<ex> expanded = expr::bounded_expand(s.expanded.value);
   if (!expanded) {
-    claims.push_back(ResultMaker::claim(
-        what, ClaimKind::structure, s.expanded.position, Verdict::unproved,
-        "the expanded form is too large to expand (over " +
-            std::to_string(static_cast<long>(expr::max_expanded_terms)) +
-            " terms), so its coefficients cannot be read"));
+    claims.push_back(
+        ResultMaker::claim(what, ClaimKind::structure, s.expanded.position, Verdict::unproved,
+                           "the expanded form is too large to expand (over " +
+                               std::to_string(static_cast<long>(expr::max_expanded_terms)) +
+                               " terms), so its coefficients cannot be read"));
     return;
   }
   ex linear = 0;
@@ -54,8 +54,8 @@ void add_coefficient_claims(const Context& context, const ReferenceMatrix& refer
                                       context.decide(s.expanded, linear)));
   for (std::size_t j = 0; j < 3; ++j) {
     const std::string target = "a" + std::to_string(row + 1) + std::to_string(j + 1);
-    claims.push_back(reference_claim(context, reference, target, row, j, coefficients[j],
-                                     s.expanded.position));
+    claims.push_back(
+        reference_claim(context, reference, target, row, j, coefficients[j], s.expanded.position));
     matrix_row[j] = coefficients[j];
   }
 }
@@ -81,7 +81,8 @@ CheckedDerivation check_substitution(const Context& context,
           name.text + " = " + context.show(value.value) + " is the rotation of axes about " +
               std::string(1, r.axis) + " by " + context.show(r.angle.value),
           ClaimKind::setup, value.position, context.decide(value, expected),
-          "plane analytic geometry gives " + name.text + " = " + context.show(expr::expand_or_keep(expected)));
+          "plane analytic geometry gives " + name.text + " = " +
+              context.show(expr::expand_or_keep(expected)));
       if (claim.verdict() != Verdict::proved) {
         ResultMaker::set_suggestion(claim, context.show(expr::expand_or_keep(expected)));
       }

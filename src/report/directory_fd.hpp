@@ -56,8 +56,8 @@ struct OpenedDirectory {
 /// Creates a new directory `prefix` + a random suffix in `parent`, mode
 /// 0700, that nobody could have made or predicted (mkdtemp on a directory
 /// descriptor). `name` is set to its name. Throws on failure.
-[[nodiscard]] Fd make_unique_directory_at(int parent, const std::string& prefix,
-                                          std::string& name, const std::string& shown);
+[[nodiscard]] Fd make_unique_directory_at(int parent, const std::string& prefix, std::string& name,
+                                          const std::string& shown);
 
 /// Writes `content` to the new file `name` in `dir` (O_EXCL, O_NOFOLLOW:
 /// never an existing file or link), mode 0644 less the umask, and syncs it
@@ -66,8 +66,7 @@ void write_new_file_at(int dir, const std::string& name, const std::string& cont
                        const std::string& shown);
 
 /// The bytes of the regular file `name` in `dir`, not through a symbolic link.
-[[nodiscard]] std::string read_file_at(int dir, const std::string& name,
-                                       const std::string& shown);
+[[nodiscard]] std::string read_file_at(int dir, const std::string& name, const std::string& shown);
 
 /// renameat(2): replaces whatever file or link is at the destination, whole.
 void rename_at(int from_dir, const std::string& from, int to_dir, const std::string& to,

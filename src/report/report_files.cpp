@@ -145,8 +145,7 @@ void write_report(const ReportFiles& files, const std::string& directory) {
                                  ": is a symbolic link; the report is written only inside " +
                                  directory + ", so it does not follow it (remove the link)");
       }
-      throw std::runtime_error(shown(dir) +
-                               ": is not a directory, and the report needs one there");
+      throw std::runtime_error(shown(dir) + ": is not a directory, and the report needs one there");
     } else if (sub.error != ENOENT) {
       throw std::runtime_error(shown(dir) + ": " + std::strerror(sub.error));
     }

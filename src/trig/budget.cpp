@@ -14,9 +14,8 @@ WorkPool::WorkPool(std::uint64_t units, std::optional<std::chrono::milliseconds>
       scope_(std::move(scope)) {}
 
 void WorkPool::refuse(const char* what) const {
-  throw BudgetExceeded("total work budget of " + std::to_string(limit_) +
-                       " units for " + scope_ + " exceeded by " + what +
-                       " (raise it with --max-total-work)");
+  throw BudgetExceeded("total work budget of " + std::to_string(limit_) + " units for " + scope_ +
+                       " exceeded by " + what + " (raise it with --max-total-work)");
 }
 
 void WorkPool::charge(std::uint64_t units, const char* what) {
@@ -24,8 +23,8 @@ void WorkPool::charge(std::uint64_t units, const char* what) {
   if (time_limit_ && std::chrono::steady_clock::now() >= deadline_) {
     std::ostringstream seconds;
     seconds << static_cast<double>(time_limit_->count()) / 1000;
-    throw BudgetExceeded("time limit of " + seconds.str() +
-                         " s for " + scope_ + " reached at " + what +
+    throw BudgetExceeded("time limit of " + seconds.str() + " s for " + scope_ + " reached at " +
+                         what +
                          " (raise it with --time-limit; the verdict now depends on the machine)");
   }
   spent_ += units;

@@ -94,8 +94,7 @@ Fraction Converter::multiply(const Fraction& a, const Fraction& b) {
     budget_.charge(product_cost(a.denominator, b.denominator), "a polynomial product");
     return {std::move(numerator), a.denominator};
   }
-  return normalize(
-      {std::move(numerator), trig::multiply(a.denominator, b.denominator, budget_)});
+  return normalize({std::move(numerator), trig::multiply(a.denominator, b.denominator, budget_)});
 }
 
 void Converter::note_divisor(const ex& divisor) {
@@ -114,7 +113,6 @@ Fraction Converter::convert(const ex& e) {
   memo_[key].emplace_back(e, result);
   return result;
 }
-
 
 Fraction Converter::convert_node(const ex& e) {
   if (is_a<GiNaC::numeric>(e)) {
@@ -149,7 +147,8 @@ Fraction Converter::convert_node(const ex& e) {
   if (is_a<GiNaC::mul>(e)) {
     const std::vector<ex> factors = operands_in_stable_order(e, hasher_);
     Fraction product = convert(factors[0]);
-    for (std::size_t i = 1; i < factors.size(); ++i) product = multiply(product, convert(factors[i]));
+    for (std::size_t i = 1; i < factors.size(); ++i)
+      product = multiply(product, convert(factors[i]));
     return product;
   }
   if (is_a<GiNaC::power>(e)) return convert_power(e.op(0), e.op(1));
