@@ -189,7 +189,6 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
     modular = modular_check(lhs_written.syntax, rhs_written.syntax, seed, options_.modular_points,
                             &budget);
   } catch (const BudgetExceeded& e) {
-    if (normal_form_failure.empty()) normal_form_failure = e.what();
     v.verdict_ = Verdict::unproved;
     v.cause_ = UnprovedCause::work_budget;
     v.reason_ = "the independent modular check ran out of work: " + std::string(e.what());

@@ -188,10 +188,6 @@ class Compiler {
   std::map<std::string, std::size_t> symbol_of_;
 };
 
-// The exponent of a power: an exact rational read from the tree itself.
-std::optional<cln::cl_RA> constant_exponent(const SyntaxNode& e) {
-  return expr::rational_constant(e);
-}
 
 std::size_t Compiler::compile(const expr::SyntaxTree& root) {
   struct Frame {
@@ -227,7 +223,7 @@ std::size_t Compiler::compile(const expr::SyntaxTree& root) {
         break;
       case Kind::power: {
         const SyntaxNode& base = *e.operands[0];
-        const std::optional<cln::cl_RA> k = constant_exponent(*e.operands[1]);
+        const std::optional<cln::cl_RA> k = expr::rational_constant(*e.operands[1]);
         if (!k) reject(e, "symbolic exponent");
         if (cln::denominator(*k) == 1) {
           // sqrt(b)^(2n) is b^n where b >= 0, the side's domain.
@@ -262,7 +258,7 @@ std::size_t Compiler::compile(const expr::SyntaxTree& root) {
           break;
         case Kind::power:
           if (!children.empty()) {
-            cln::cl_I k = cln::the<cln::cl_I>(*constant_exponent(*e.operands[1]));
+            cln::cl_I k = cln::the<cln::cl_I>(*expr::rational_constant(*e.operands[1]));
             if (children.front() != e.operands[0].get()) k = cln::exquo(k, 2);
             node.op = Op::power;
             node.index = node_of_.at(children.front());
@@ -320,7 +316,7 @@ Node Compiler::leaf(const SyntaxNode& e) {
     }
     case Kind::power: {
       // A fractional exponent: only a constant's square root, b^(k/2).
-      const cln::cl_RA k_halves = *constant_exponent(*e.operands[1]);
+      const cln::cl_RA k_halves = *expr::rational_constant(*e.operands[1]);
       if (cln::denominator(k_halves) != 2) {
         reject(e,
                "fractional exponent other than a half-integer (only square roots are supported)");
