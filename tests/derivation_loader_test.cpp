@@ -869,7 +869,8 @@ TEST(DerivationLoader, TooManyErrorsAreSummedUpInOneLine) {
 }
 
 TEST(DerivationLoader, LoadErrorWhatJoinsTheLines) {
-  const LoadError error({"a:1:1: error: x", "a:2:1: error: y"});
+  const LoadError error({{"a", {1, 1}, dc::diag::Severity::error, "x", {}},
+                         {"a", {2, 1}, dc::diag::Severity::error, "y", {}}});
   EXPECT_STREQ(error.what(), "a:1:1: error: x\na:2:1: error: y");
   EXPECT_THAT(error.lines(), ElementsAre("a:1:1: error: x", "a:2:1: error: y"));
 }

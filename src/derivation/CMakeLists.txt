@@ -7,5 +7,5 @@ target_include_directories(dc_derivation_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(dc_derivation_model PUBLIC dc_expr PRIVATE dc_warnings)
 
 add_library(dc_derivation STATIC loader.cpp)
-target_link_libraries(dc_derivation PUBLIC dc_derivation_model
+target_link_libraries(dc_derivation PUBLIC dc_derivation_model dc_diag
                       PRIVATE dc_warnings tomlplusplus::tomlplusplus)

@@ -106,9 +106,9 @@ struct Problem {
   std::string message;
 };
 
-std::string error_line(const std::string& name, SourcePosition position,
-                       const std::string& message) {
-  return expr::format_error(name, expr::SourceError(position, printable(message, SIZE_MAX)));
+diag::Diagnostic error_at(const std::string& name, SourcePosition position,
+                          const std::string& message) {
+  return {name, position, diag::Severity::error, printable(message, SIZE_MAX), {}};
 }
 
 // The schema errors of one file, reported together in file order.
@@ -119,24 +119,24 @@ class Problems {
   }
   [[nodiscard]] bool empty() const { return problems_.empty(); }
 
-  [[nodiscard]] std::vector<std::string> lines(const std::string& name,
-                                               std::size_t max_errors) const {
+  [[nodiscard]] std::vector<diag::Diagnostic> diagnostics(const std::string& name,
+                                                          std::size_t max_errors) const {
     std::vector<Problem> sorted = problems_;
     std::stable_sort(sorted.begin(), sorted.end(), [](const Problem& a, const Problem& b) {
       return std::pair(a.position.line, a.position.column) <
              std::pair(b.position.line, b.position.column);
     });
     const std::size_t reported = std::min(sorted.size(), std::max<std::size_t>(max_errors, 1));
-    std::vector<std::string> lines;
+    std::vector<diag::Diagnostic> diagnostics;
     for (std::size_t i = 0; i < reported; ++i) {
-      lines.push_back(error_line(name, sorted[i].position, sorted[i].message));
+      diagnostics.push_back(error_at(name, sorted[i].position, sorted[i].message));
     }
     if (reported < sorted.size()) {
-      lines.push_back(error_line(
+      diagnostics.push_back(error_at(
           name, sorted[reported].position,
           "too many errors: " + std::to_string(sorted.size() - reported) + " more not shown"));
     }
-    return lines;
+    return diagnostics;
   }
 
  private:
@@ -544,14 +544,14 @@ class Loader {
       fail(describe_parse_error(error, source_));
     }
     read_document(root);
-    if (!problems_.empty()) throw LoadError(problems_.lines(name_, limits_.max_errors));
+    if (!problems_.empty()) throw LoadError(problems_.diagnostics(name_, limits_.max_errors));
     derivation_.file = name_;
     return std::move(derivation_);
   }
 
  private:
   [[noreturn]] void fail(const Problem& problem) const {
-    throw LoadError({error_line(name_, problem.position, problem.message)});
+    throw LoadError({error_at(name_, problem.position, problem.message)});
   }
 
   void report(const toml::node& node, std::string message) {
@@ -1620,7 +1620,7 @@ class Loader {
 // ---------------------------------------------------------------- files
 
 [[noreturn]] void fail_file(const std::string& path, const std::string& message) {
-  throw LoadError({error_line(path, SourcePosition{1, 1}, message)});
+  throw LoadError({error_at(path, SourcePosition{1, 1}, message)});
 }
 
 std::string too_big(std::uintmax_t size, std::size_t limit) {
@@ -1681,16 +1681,23 @@ std::string read_regular_file(const std::string& path, std::size_t max_bytes) {
   return text;
 }
 
-std::string joined_lines(const std::vector<std::string>& lines) {
+std::string joined_lines(const std::vector<diag::Diagnostic>& diagnostics) {
   std::string out;
-  for (const std::string& line : lines) out += (out.empty() ? "" : "\n") + line;
+  for (const diag::Diagnostic& d : diagnostics)
+    out += (out.empty() ? "" : "\n") + diag::text_line(d);
   return out;
 }
 
 }  // namespace
 
-LoadError::LoadError(std::vector<std::string> lines)
-    : std::runtime_error(joined_lines(lines)), lines_(std::move(lines)) {}
+LoadError::LoadError(std::vector<diag::Diagnostic> diagnostics)
+    : std::runtime_error(joined_lines(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+std::vector<std::string> LoadError::lines() const {
+  std::vector<std::string> lines;
+  for (const diag::Diagnostic& d : diagnostics_) lines.push_back(diag::text_line(d));
+  return lines;
+}
 
 Derivation load_text(std::string_view text, const std::string& name, const LoadLimits& limits) {
   if (text.size() > limits.max_file_bytes)

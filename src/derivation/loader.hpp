@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "derivation/model.hpp"
+#include "diag/diagnostic.hpp"
 #include "expr/limits.hpp"
 
 namespace dc::derivation {
@@ -24,17 +25,18 @@ struct LoadLimits {
   std::size_t max_errors = 100;
 };
 
-/// Bad input: one or more positioned errors (all schema errors found, in file
-/// order; a TOML syntax error stops at the first). `what()` is all lines,
-/// joined by newlines.
+/// Bad input: one or more positioned diagnostics (all schema errors found, in
+/// file order; a TOML syntax error stops at the first). `what()` is their text
+/// lines, joined by newlines.
 class LoadError : public std::runtime_error {
  public:
-  /// Each line is already "file:line:col: error: message".
-  explicit LoadError(std::vector<std::string> lines);
-  [[nodiscard]] const std::vector<std::string>& lines() const { return lines_; }
+  explicit LoadError(std::vector<diag::Diagnostic> diagnostics);
+  [[nodiscard]] const std::vector<diag::Diagnostic>& diagnostics() const { return diagnostics_; }
+  /// Each diagnostic as its "file:line:col: error: message" line.
+  [[nodiscard]] std::vector<std::string> lines() const;
 
  private:
-  std::vector<std::string> lines_;
+  std::vector<diag::Diagnostic> diagnostics_;
 };
 
 /// Reads and validates the derivation file at `path` (errors name the file by
