@@ -36,7 +36,10 @@ foreach(source IN LISTS test_sources)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The committed report/ must be what the code generates (DESIGN.md §8).
+# Every C++ source is as clang-format writes it (.clang-format).
+add_test(NAME SourcesAreClangFormatted COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+
+# The committed report/ must be what the code generates (docs/architecture.md, "Reports").
 add_test(NAME ReportIsCurrent COMMAND derivcheck report --check WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # derivcheck's prove verdicts judged by independent 80-digit numerics

@@ -52,30 +52,46 @@ class Fakes {
     for (const char* d : {"bin", "record", "tmp", "cwd"}) fs::create_directory(dir_ / d);
     const std::string record = dir_ / "record";
     write_script(dir_ / "bin/rsvg-convert",
-                 "printf '%s ' \"$@\" >> '" + record + "/rsvg-convert.args'\n"
-                 "echo >> '" + record + "/rsvg-convert.args'\n"
-                 "out=\n"
-                 "while [ $# -gt 0 ]; do\n"
-                 "  case \"$1\" in -o) out=\"$2\"; shift 2 ;; *) shift ;; esac\n"
-                 "done\n"
-                 "printf 'fake figure\\n' > \"$out\"\n");
+                 "printf '%s ' \"$@\" >> '" + record +
+                     "/rsvg-convert.args'\n"
+                     "echo >> '" +
+                     record +
+                     "/rsvg-convert.args'\n"
+                     "out=\n"
+                     "while [ $# -gt 0 ]; do\n"
+                     "  case \"$1\" in -o) out=\"$2\"; shift 2 ;; *) shift ;; esac\n"
+                     "done\n"
+                     "printf 'fake figure\\n' > \"$out\"\n");
     if (latexmk == Latexmk::absent) return;
     // It writes a PDF either way: a failing run's PDF must not be used.
-    write_script(dir_ / "bin/latexmk",
-                 "pwd -P > '" + record + "/latexmk.cwd'\n"
-                 "printf '%s\\n' \"$@\" > '" + record + "/latexmk.args'\n"
-                 "cp derivation.tex '" + record + "/derivation.tex'\n"
-                 "ls figures > '" + record + "/figures.list'\n"
-                 "printf '" + std::string("%%PDF-1.4 fake, from the fake latexmk\\n") +
-                     "' > derivation.pdf\n"
-                 "exit " + (latexmk == Latexmk::fails ? "1" : "0") + "\n");
+    write_script(dir_ / "bin/latexmk", "pwd -P > '" + record +
+                                           "/latexmk.cwd'\n"
+                                           "printf '%s\\n' \"$@\" > '" +
+                                           record +
+                                           "/latexmk.args'\n"
+                                           "cp derivation.tex '" +
+                                           record +
+                                           "/derivation.tex'\n"
+                                           "ls figures > '" +
+                                           record +
+                                           "/figures.list'\n"
+                                           "printf '" +
+                                           std::string("%%PDF-1.4 fake, from the fake latexmk\\n") +
+                                           "' > derivation.pdf\n"
+                                           "exit " +
+                                           (latexmk == Latexmk::fails ? "1" : "0") + "\n");
   }
 
   [[nodiscard]] RunResult report(const std::string& out,
                                  const std::vector<std::string>& extra = {}) const {
-    std::vector<std::string> args{"-C",       dir_ / "cwd",     "PATH=" + path_,
-                                  "TMPDIR=" + (dir_ / "tmp"), DERIVCHECK_BINARY, "report",
-                                  "--out",    out};
+    std::vector<std::string> args{"-C",
+                                  dir_ / "cwd",
+                                  "PATH=" + path_,
+                                  "TMPDIR=" + (dir_ / "tmp"),
+                                  DERIVCHECK_BINARY,
+                                  "report",
+                                  "--out",
+                                  out};
     args.insert(args.end(), extra.begin(), extra.end());
     args.push_back(small_derivation());
     return run_binary("/usr/bin/env", args);
@@ -107,8 +123,7 @@ TEST(ReportPdf, PdfReplacesASymbolicLinkInsteadOfWritingThroughIt) {
   EXPECT_FALSE(fs::is_symlink(out + "/derivation.pdf"));
   EXPECT_TRUE(fs::is_regular_file(out + "/derivation.pdf"));
   EXPECT_EQ(read_text(out + "/derivation.pdf"), fake_pdf);
-  EXPECT_THAT(r.out, HasSubstr("wrote " + out + "/ (6 files)\nwrote " + out +
-                               "/derivation.pdf\n"));
+  EXPECT_THAT(r.out, HasSubstr("wrote " + out + "/ (6 files)\nwrote " + out + "/derivation.pdf\n"));
   // The old figure still goes when the PDF is written with the report, and
   // `report --check` does not count the PDF.
   EXPECT_FALSE(fs::exists(out + "/figures/fig-99.svg"));

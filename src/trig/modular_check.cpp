@@ -188,7 +188,6 @@ class Compiler {
   std::map<std::string, std::size_t> symbol_of_;
 };
 
-
 std::size_t Compiler::compile(const expr::SyntaxTree& root) {
   struct Frame {
     const SyntaxNode* node;
