@@ -14,10 +14,12 @@ target_link_libraries(derivcheck_fault_injected PRIVATE dc_cli dc_fault_injectio
 
 # Helpers every test program links, compiled once (they include GiNaC's
 # headers, which dominate compile time, most of all under the sanitizers).
-add_library(dc_test_support STATIC support/test_support.cpp support/derivation_mutants.cpp)
+find_package(tomlplusplus REQUIRED)
+add_library(dc_test_support STATIC support/test_support.cpp support/derivation_mutants.cpp
+                                    support/must_fail_corpus.cpp)
 target_include_directories(dc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dc_test_support PUBLIC dc_cli dc_kernel dc_derivation dc_report dc_fault_injection GTest::gtest
-                      PRIVATE dc_warnings)
+                      PRIVATE dc_warnings tomlplusplus::tomlplusplus)
 set(test_paths
   DERIVCHECK_BINARY="$<TARGET_FILE:derivcheck>"
   DERIVCHECK_FAULT_BINARY="$<TARGET_FILE:derivcheck_fault_injected>"
