@@ -26,14 +26,27 @@ set(test_paths
   DERIVCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(dc_test_support PRIVATE ${test_paths})
 
+# What every test program is compiled and linked with.
+function(dc_test_settings target)
+  target_link_libraries(${target} PRIVATE dc_test_support nlohmann_json::nlohmann_json
+                        tinyxml2::tinyxml2 GTest::gtest GTest::gmock GTest::gtest_main dc_warnings)
+  target_compile_definitions(${target} PRIVATE ${test_paths})
+endfunction()
+
+# GoogleTest's and GiNaC's headers are about half of each test's compile
+# time; they are precompiled once, in a target with the tests' own settings
+# (a precompiled header is used only with the flags it was made with).
+add_library(dc_test_pch OBJECT support/precompiled.cpp)
+dc_test_settings(dc_test_pch)
+target_precompile_headers(dc_test_pch PRIVATE support/precompiled.hpp)
+
 # One test program per module: tests/<layer>_<module>_test.cpp.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS test_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE dc_test_support nlohmann_json::nlohmann_json tinyxml2::tinyxml2
-                        GTest::gtest GTest::gmock GTest::gtest_main dc_warnings)
-  target_compile_definitions(${name} PRIVATE ${test_paths})
+  dc_test_settings(${name})
+  target_precompile_headers(${name} REUSE_FROM dc_test_pch)
   add_dependencies(${name} derivcheck derivcheck_fault_injected)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
@@ -72,7 +85,9 @@ add_test(NAME ProductionBinaryCannotInjectFaults
 # The kernel's internal headers (its result maker above all) cannot be
 # included by the layers above it, nor trig's converter by the kernel.
 foreach(case IN ITEMS "kernel;result_maker;dc_report;kernel/check.hpp"
-                      "trig;converter;dc_kernel;trig/decide.hpp")
+                      "trig;converter;dc_kernel;trig/decide.hpp"
+                      "trig;modular_program;dc_kernel;trig/modular_check.hpp"
+                      "expr;lexer;dc_trig;expr/parser.hpp")
   list(GET case 0 layer)
   list(GET case 1 header)
   list(GET case 2 outside)
@@ -83,7 +98,7 @@ foreach(case IN ITEMS "kernel;result_maker;dc_report;kernel/check.hpp"
                    -DHEADER=${layer}/${header}.hpp
                    -DPATH_UNDER_SRC=${layer}/internal/${layer}/${header}.hpp
                    -DPUBLIC_HEADER=${public_header}
-                   "-DGUARD_MESSAGE=a ${layer}-internal header: only src/${layer} includes it"
+                   "-DGUARD_MESSAGE=${layer}-internal header: only src/${layer} includes it"
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/internal_headers/${layer}_${header}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/support/internal_headers_not_includable.cmake)
 endforeach()

@@ -150,7 +150,11 @@ TEST(ExprParserLimits, NestingDepthAtAndOverTheLimit) {
   // Far past the limit: a clean error, not a stack overflow.
   EXPECT_EQ(error_of(nested(10000), limits).substr(0, 6), "1:257:");
   EXPECT_EQ(error_of(nested(100000), limits).substr(0, 6), "1:257:");
-  EXPECT_EQ(error_of(std::string(300, '-') + "x", limits).substr(0, 6), "1:257:");
+  // Built with append, not operator+, which GCC 12 warns about wrongly
+  // (-Warray-bounds) once <memory> is included first, as the precompiled
+  // header does.
+  const std::string minuses = std::string(300, '-').append("x");
+  EXPECT_EQ(error_of(minuses, limits).substr(0, 6), "1:257:");
   limits.max_depth = 300;
   EXPECT_EQ(error_of(nested(257), limits), "no error");
 }

@@ -14,6 +14,8 @@ add_library(dc_trig STATIC
   verdict.cpp
   # The modular check shares no code with the files above (DESIGN.md §4).
   modular_field.cpp
+  modular_compiler.cpp
+  modular_evaluator.cpp
   modular_check.cpp)
 target_link_libraries(dc_trig PUBLIC dc_expr PRIVATE dc_warnings)
 # converter.hpp is internal: on this target's include path only, and guarded.
