@@ -1,5 +1,6 @@
 // Source positions and the one error line format "NAME:LINE:COL: error: MESSAGE".
 
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +29,23 @@ TEST(ExprSourcePosition, ErrorCarriesItsBareMessageAndPosition) {
     throw SourceError({2, 3}, "division by zero");
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "division by zero");
+  }
+}
+
+TEST(ExprSourcePosition, ACopyOrARethrowKeepsThePosition) {
+  // Errors cross layers by copy (exception_ptr, results): nothing may be lost.
+  std::exception_ptr caught;
+  try {
+    throw SourceError({40000, 123}, "nested deeper than 256 levels");
+  } catch (...) {
+    caught = std::current_exception();
+  }
+  try {
+    std::rethrow_exception(caught);
+  } catch (const SourceError& e) {
+    const SourceError copy = e;
+    EXPECT_EQ(copy.position(), (SourcePosition{40000, 123}));
+    EXPECT_STREQ(copy.what(), "nested deeper than 256 levels");
   }
 }
 
