@@ -39,7 +39,7 @@ TEST(ExprSymbolTable, OpenTablesDeclareOnLookupClosedOnesRefuse) {
   EXPECT_FALSE(closed.open());
   closed.declare("phi");
   EXPECT_FALSE(closed.lookup("kappa").has_value());
-  EXPECT_TRUE(closed.symbols().size() == 1u);
+  EXPECT_EQ(closed.symbols().size(), 1u);
   EXPECT_TRUE(closed.lookup("phi").has_value());
   closed.set_open(true);
   EXPECT_TRUE(closed.lookup("kappa").has_value());
