@@ -147,7 +147,15 @@ TEST_F(IdentifyCommand, RefusesAWrongSignWithTheDisagreeingEntry) {
   EXPECT_EQ(entry["table"], "sin(omega)*cos(phi)");
   EXPECT_EQ(entry["expected"], "-sin(omega)*cos(phi)");
   EXPECT_EQ(entry["verdict"], "REFUTED");
-  EXPECT_EQ(entry["counterexample"]["angles_degrees"], Json({{"omega", "30"}, {"phi", "45"}}));
+  // The one counterexample shape (report/counterexample_json.hpp): left is the table's entry.
+  const Json& point = entry["counterexample"];
+  EXPECT_EQ(point["degrees"], Json({{"omega", "30"}, {"phi", "45"}}));
+  EXPECT_EQ(point["left"].get<std::string>().rfind(
+                "0.35355339059327376220042218105242451964241796884", 0),
+            0u);
+  EXPECT_TRUE(point["right"].is_string());
+  EXPECT_EQ(point["exact"], true);
+  EXPECT_EQ(point["exact_values"], Json::object());
 
   const auto text = run_derivcheck({"identify", "--matrix-json", file});
   EXPECT_EQ(text.exit_code, 1);

@@ -237,10 +237,15 @@ TEST(JsonWriter, WrongSideFailsExactlyItsStepWithACounterexample) {
   EXPECT_EQ(side.at("position").at("line"), w.claim_line);
   EXPECT_EQ(side.at("position").at("column"), 1);
   ASSERT_TRUE(side.contains("counterexample"));
-  ASSERT_TRUE(side["counterexample"].contains("kappa"));
-  EXPECT_TRUE(side["counterexample"]["kappa"].is_number());
-  EXPECT_TRUE(side.at("values").at("left").is_string());
-  EXPECT_TRUE(side.at("values").at("right").is_string());
+  // The one counterexample shape of report/counterexample_json.hpp.
+  const auto& point = side["counterexample"];
+  ASSERT_TRUE(point.at("degrees").contains("kappa"));
+  EXPECT_TRUE(point["degrees"]["kappa"].is_string());
+  EXPECT_TRUE(point.at("left").is_string());
+  EXPECT_TRUE(point.at("right").is_string());
+  EXPECT_TRUE(point.at("exact").is_boolean());
+  EXPECT_TRUE(point.at("exact_values").is_object());
+  EXPECT_FALSE(side.contains("values"));
 }
 
 // ---- JUnit ----------------------------------------------------------------

@@ -1,25 +1,14 @@
 // `derivcheck identify --matrix-json FILE`: which rotation convention a table
 // of nine formulas is. FILE is {"angles": [three names], "matrix": [[three
-// expressions] x 3]}, as `derivcheck matrix SEQ --format json` writes it.
-// Every match is proved entry by entry by the kernel (methods::identify).
+// expressions] x 3]}, as `derivcheck matrix SEQ --format json` writes it
+// (read by derivation/matrix_table). Every match is proved entry by entry by
+// the kernel (methods::identify).
 
-#include <algorithm>
-#include <array>
-#include <cerrno>
 #include <cstddef>
-#include <cstdint>
-#include <cstring>
-#include <fcntl.h>
-#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
-#include <set>
-#include <stdexcept>
 #include <string>
-#include <string_view>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -28,19 +17,18 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/limit_options.hpp"
-#include "expr/parser.hpp"
+#include "derivation/loader.hpp"
+#include "derivation/matrix_table.hpp"
 #include "expr/printer.hpp"
-#include "expr/source_position.hpp"
-#include "expr/symbol_table.hpp"
 #include "methods/identify.hpp"
 #include "methods/rotation.hpp"
+#include "report/counterexample_json.hpp"
 #include "trig/verdict.hpp"
 
 namespace dc::cli {
 namespace {
 
 using Json = nlohmann::ordered_json;
-using expr::SourcePosition;
 
 struct IdentifySettings {
   std::string file;
@@ -49,371 +37,18 @@ struct IdentifySettings {
   LimitOptions limits;
 };
 
-/// Bad input: error lines "FILE:LINE:COL: error: ...", exit 65.
-class InputError : public std::runtime_error {
- public:
-  explicit InputError(std::vector<std::string> lines)
-      : std::runtime_error(lines.empty() ? "" : lines.front()), lines_(std::move(lines)) {}
-  [[nodiscard]] const std::vector<std::string>& lines() const { return lines_; }
-
- private:
-  std::vector<std::string> lines_;
-};
-
-std::string error_line(const std::string& file, SourcePosition p, const std::string& message) {
-  return file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
-         ": error: " + message;
-}
-
-[[noreturn]] void fail(const std::string& file, SourcePosition p, const std::string& message) {
-  throw InputError({error_line(file, p, message)});
-}
-
-// Every error of one file, reported in file order.
-class ErrorList {
- public:
-  explicit ErrorList(std::string file) : file_(std::move(file)) {}
-  void add(SourcePosition p, std::string message) { errors_.emplace_back(p, std::move(message)); }
-  void throw_if_any() {
-    if (errors_.empty()) return;
-    std::stable_sort(errors_.begin(), errors_.end(), [](const auto& a, const auto& b) {
-      return std::pair(a.first.line, a.first.column) < std::pair(b.first.line, b.first.column);
-    });
-    std::vector<std::string> lines;
-    for (const auto& [p, message] : errors_) lines.push_back(error_line(file_, p, message));
-    throw InputError(lines);
-  }
-
- private:
-  std::string file_;
-  std::vector<std::pair<SourcePosition, std::string>> errors_;
-};
-
-// ----------------------------------------------------------------------------
-// Reading the file: a regular file only (opening a FIFO would block), within
-// the size limit.
-
-class FileDescriptor {
- public:
-  explicit FileDescriptor(int fd) : fd_(fd) {}
-  FileDescriptor(const FileDescriptor&) = delete;
-  FileDescriptor& operator=(const FileDescriptor&) = delete;
-  ~FileDescriptor() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  [[nodiscard]] int get() const { return fd_; }
-
- private:
-  int fd_;
-};
-
-std::string read_file(const std::string& path, std::size_t max_bytes) {
-  const auto failed = [&](const std::string& what) {
-    fail(path, {1, 1}, what + ": " + std::strerror(errno));
-  };
-  const auto check = [&](const struct stat& info) {
-    if (!S_ISREG(info.st_mode)) {
-      fail(path, {1, 1},
-           S_ISDIR(info.st_mode) ? "this is a directory, not a JSON file"
-                                 : "this is not a regular file; the table is read from a regular "
-                                   "file only");
-    }
-    if (static_cast<std::uintmax_t>(info.st_size) > max_bytes) {
-      fail(path, {1, 1},
-           "the file is " + std::to_string(info.st_size) + " bytes, over the limit of " +
-               std::to_string(max_bytes) + " bytes");
-    }
-  };
-  struct stat info {};
-  if (::stat(path.c_str(), &info) != 0) failed("cannot read the file");
-  check(info);
-  const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
-  if (fd.get() < 0) failed("cannot open the file");
-  if (::fstat(fd.get(), &info) != 0) failed("cannot read the file");
-  check(info);
-  std::string text;
-  std::array<char, 1 << 16> buffer{};
-  for (;;) {
-    const ssize_t count = ::read(fd.get(), buffer.data(), buffer.size());
-    if (count < 0 && errno == EINTR) continue;
-    if (count < 0) failed("cannot read the file");
-    if (count == 0) break;
-    text.append(buffer.data(), static_cast<std::size_t>(count));
-    if (text.size() > max_bytes) fail(path, {1, 1}, "the file grew over the size limit");
-  }
-  return text;
-}
-
-// ----------------------------------------------------------------------------
-// Positions in the JSON text. nlohmann::json keeps none, so after it has
-// accepted the text, a small scanner finds where each value of the first
-// levels starts, by JSON pointer ("/matrix/1/2").
-
-SourcePosition position_of(std::string_view text, std::size_t offset) {
-  SourcePosition p{1, 1};
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++p.line;
-      p.column = 1;
-    } else if ((static_cast<unsigned char>(text[i]) & 0xC0u) != 0x80u) {
-      ++p.column;  // columns count code points, not UTF-8 continuation bytes
-    }
-  }
-  return p;
-}
-
-class ValueLocator {
- public:
-  /// `text` must be valid JSON (nlohmann has parsed it).
-  explicit ValueLocator(std::string_view text) : text_(text) {
-    if (text_.substr(0, 3) == "\xEF\xBB\xBF") i_ = 3;  // a byte order mark
-    value("", 0);
-  }
-  [[nodiscard]] std::size_t offset(const std::string& pointer) const {
-    const auto it = offsets_.find(pointer);
-    return it == offsets_.end() ? 0 : it->second;
-  }
-  /// Where the key of an object member starts (its opening quote).
-  [[nodiscard]] std::size_t key_offset(const std::string& pointer) const {
-    const auto it = key_offsets_.find(pointer);
-    return it == key_offsets_.end() ? offset(pointer) : it->second;
-  }
-  /// Object keys that occur more than once, with the offset of the repeat.
-  [[nodiscard]] const std::vector<std::pair<std::string, std::size_t>>& duplicates() const {
-    return duplicates_;
-  }
-
- private:
-  static constexpr std::size_t max_depth = 3;  // /matrix/i/j
-
-  void skip_space() {
-    while (i_ < text_.size() && std::strchr(" \t\r\n", text_[i_]) != nullptr && text_[i_] != '\0')
-      ++i_;
-  }
-  void skip_string() {
-    for (++i_; i_ < text_.size() && text_[i_] != '"'; ++i_)
-      if (text_[i_] == '\\') ++i_;
-    ++i_;
-  }
-  std::string key() {
-    const std::size_t start = i_;
-    skip_string();
-    return nlohmann::json::parse(text_.substr(start, i_ - start)).get<std::string>();
-  }
-  // A nested value below max_depth, skipped without recursion.
-  void skip_nested() {
-    std::size_t depth = 0;
-    do {
-      const char c = text_[i_];
-      if (c == '"') {
-        skip_string();
-        continue;
-      }
-      if (c == '[' || c == '{') ++depth;
-      if (c == ']' || c == '}') --depth;
-      ++i_;
-    } while (depth > 0 && i_ < text_.size());
-  }
-  void value(const std::string& pointer, std::size_t depth) {
-    skip_space();
-    offsets_[pointer] = i_;
-    const char open = text_[i_];
-    if (open == '"') return skip_string();
-    if (open != '[' && open != '{') {
-      while (i_ < text_.size() && std::strchr(",]} \t\r\n", text_[i_]) == nullptr) ++i_;
-      return;
-    }
-    if (depth == max_depth) return skip_nested();
-    const char close = open == '{' ? '}' : ']';
-    std::set<std::string> keys;
-    ++i_;
-    skip_space();
-    for (std::size_t index = 0; text_[i_] != close; ++index) {
-      std::string name = std::to_string(index);
-      if (open == '{') {
-        const std::size_t at = i_;
-        name = key();
-        if (!keys.insert(name).second) duplicates_.emplace_back(pointer + "/" + name, at);
-        key_offsets_[pointer + "/" + name] = at;
-        skip_space();
-        ++i_;  // ':'
-      }
-      value(pointer + "/" + name, depth + 1);
-      skip_space();
-      if (text_[i_] == ',') {
-        ++i_;
-        skip_space();
-      }
-    }
-    ++i_;
-  }
-
-  std::string_view text_;
-  std::size_t i_ = 0;
-  std::map<std::string, std::size_t> offsets_;
-  std::map<std::string, std::size_t> key_offsets_;
-  std::vector<std::pair<std::string, std::size_t>> duplicates_;
-};
-
-// ----------------------------------------------------------------------------
-// The table
-
-struct Table {
-  expr::SymbolTable symbols{true};
-  std::array<GiNaC::symbol, 3> angles;
-  std::array<std::string, 3> names;
-  methods::Matrix3 matrix;
-};
-
-bool is_identifier(std::string_view name) {
-  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
-  auto digit = [](char c) { return c >= '0' && c <= '9'; };
-  if (name.empty() || !letter(name.front())) return false;
-  for (const char c : name)
-    if (!letter(c) && !digit(c)) return false;
-  return true;
-}
-
-// The name in the expression syntax, or a message saying why it is none.
-std::pair<std::string, std::string> angle_name(const std::string& name) {
-  if (auto greek = expr::greek_letter_name(name)) return {*greek, ""};
-  if (expr::is_reserved_name(name)) {
-    return {"", "'" + name + "' is reserved in the expression syntax and cannot name an angle"};
-  }
-  if (!is_identifier(name)) {
-    return {"", "angle name '" + name +
-                    "' is not an identifier (ASCII letters, digits and _, not starting with a "
-                    "digit, or one Greek letter)"};
-  }
-  return {name, ""};
-}
-
-// Keys of `derivcheck matrix --format json` that identify does not read.
-const std::set<std::string, std::less<>> ignored_keys{"sequence", "convention", "passive", "proof"};
-
-Table read_table(const std::string& file, const IdentifySettings& settings) {
-  const std::string text = read_file(file, settings.limits.max_file_bytes);
-  Json json;
-  try {
-    json = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    // nlohmann's message repeats its own (byte-counting) position; keep the
-    // reason and give the position in our line:column (code points).
-    std::string message = e.what();
-    if (const auto at = message.find(": ", message.find("column")); at != std::string::npos)
-      message = message.substr(at + 2);
-    fail(file, position_of(text, e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + message);
-  }
-  const ValueLocator locator(text);
-  const auto at = [&](const std::string& pointer) {
-    return position_of(text, locator.offset(pointer));
-  };
-  ErrorList errors(file);
-  const auto error = [&](const std::string& pointer, const std::string& message) {
-    errors.add(at(pointer), message);
-  };
-  for (const auto& [pointer, offset] : locator.duplicates()) {
-    errors.add(position_of(text, offset), "duplicate key '" + pointer.substr(1) + "'");
-  }
-  if (!json.is_object())
-    fail(file, at(""), "expected a JSON object with \"angles\" and \"matrix\"");
-  for (const auto& item : json.items()) {
-    if (item.key() != "angles" && item.key() != "matrix" && ignored_keys.count(item.key()) == 0) {
-      errors.add(position_of(text, locator.key_offset("/" + item.key())),
-                 "unknown key '" + item.key() +
-                     "'; identify reads \"angles\" and \"matrix\" (and ignores the other keys of "
-                     "`derivcheck matrix --format json`)");
-    }
-  }
-
-  Table table;
-  const auto angles = json.find("angles");
-  if (angles == json.end()) {
-    error("",
-          "missing key \"angles\": the three angle names, e.g. [\"omega\", \"phi\", \"kappa\"]");
-  } else if (!angles->is_array() || angles->size() != 3) {
-    error("/angles",
-          "\"angles\" must be an array of three angle names" +
-              std::string(angles->is_array() ? ", not " + std::to_string(angles->size()) : ""));
-  } else {
-    std::set<std::string> seen;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const std::string pointer = "/angles/" + std::to_string(k);
-      if (!(*angles)[k].is_string()) {
-        error(pointer, "an angle name must be a string");
-        continue;
-      }
-      const auto [name, why] = angle_name((*angles)[k].get<std::string>());
-      if (!why.empty()) {
-        error(pointer, why);
-      } else if (!seen.insert(name).second) {
-        error(pointer, "angle '" + name + "' is named twice");
-      } else {
-        table.names[k] = name;
-      }
-    }
-  }
-  const auto matrix = json.find("matrix");
-  const auto row_of_strings = [](const Json& row) {
-    if (!row.is_array() || row.size() != 3) return false;
-    for (const auto& e : row)
-      if (!e.is_string()) return false;
-    return true;
-  };
-  if (matrix == json.end()) {
-    error("", "missing key \"matrix\": three rows of three expressions");
-  } else if (!matrix->is_array() || matrix->size() != 3) {
-    error("/matrix", "\"matrix\" must be an array of three rows");
-  } else {
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (!row_of_strings((*matrix)[i])) {
-        error("/matrix/" + std::to_string(i),
-              "row " + std::to_string(i + 1) + " must be an array of three strings (expressions)");
-      }
-    }
-  }
-  errors.throw_if_any();
-
-  for (std::size_t k = 0; k < 3; ++k) table.angles[k] = table.symbols.declare(table.names[k]);
-  table.symbols.set_open(false);  // an unknown name in an entry is an error
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = 0; j < 3; ++j) {
-      const std::string pointer = "/matrix/" + std::to_string(i) + "/" + std::to_string(j);
-      const std::string entry = (*matrix)[i][j].get<std::string>();
-      const std::size_t start = locator.offset(pointer);
-      // Without escapes the string's characters are the file's, so the
-      // parser's columns are file columns; with escapes they are not.
-      const bool verbatim =
-          text.substr(start, text.find('"', start + 1) - start).find('\\') == std::string::npos;
-      const SourcePosition origin = verbatim ? position_of(text, start + 1) : SourcePosition{1, 1};
-      try {
-        table.matrix[i][j] =
-            expr::parse_expression(entry, table.symbols, settings.limits.limits, origin);
-      } catch (const expr::SourceError& e) {
-        const std::string label = "a" + std::to_string(i + 1) + std::to_string(j + 1);
-        if (verbatim) {
-          errors.add(e.position(), label + ": " + e.what());
-        } else {
-          errors.add(at(pointer), label + " (column " + std::to_string(e.position().column) +
-                                      " of the string with its escapes read): " + e.what());
-        }
-      }
-    }
-  }
-  errors.throw_if_any();
-  return table;
-}
-
 // ----------------------------------------------------------------------------
 // Output
 
-std::vector<std::string> angle_order(const methods::ConventionCandidate& c, const Table& t) {
+std::vector<std::string> angle_order(const methods::ConventionCandidate& c,
+                                     const derivation::MatrixTable& t) {
   std::vector<std::string> names;
   for (const std::size_t k : c.angle_of) names.push_back(t.names[k]);
   return names;
 }
 
-std::vector<std::string> negated_names(const methods::ConventionCandidate& c, const Table& t) {
+std::vector<std::string> negated_names(const methods::ConventionCandidate& c,
+                                       const derivation::MatrixTable& t) {
   std::vector<std::string> names;
   for (std::size_t k = 0; k < 3; ++k)
     if (c.negated[k]) names.push_back(t.names[c.angle_of[k]]);
@@ -426,7 +61,8 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
   return s;
 }
 
-std::string candidate_text(const methods::ConventionCandidate& c, const Table& t) {
+std::string candidate_text(const methods::ConventionCandidate& c,
+                           const derivation::MatrixTable& t) {
   std::vector<std::string> turns;
   for (std::size_t k = 0; k < 3; ++k)
     turns.push_back((c.negated[k] ? "-" : "") + t.names[c.angle_of[k]]);
@@ -439,7 +75,7 @@ std::string candidate_text(const methods::ConventionCandidate& c, const Table& t
   return s;
 }
 
-Json candidate_json(const methods::ConventionCandidate& c, const Table& t) {
+Json candidate_json(const methods::ConventionCandidate& c, const derivation::MatrixTable& t) {
   Json j;
   j["sequence"] = c.sequence;
   j["convention"] = methods::convention_name(c.convention);
@@ -465,7 +101,7 @@ constexpr const char* candidates_note =
     "12 sequences, intrinsic or extrinsic, passive or transposed, 6 angle orders";
 
 void write_text(std::ostream& out, const std::string& file, const methods::Identification& id,
-                const Table& t, bool negated) {
+                const derivation::MatrixTable& t, bool negated) {
   const std::string tried = std::to_string(id.candidates_tried) +
                             " candidates: " + candidates_note +
                             (negated ? ", each angle possibly negated" : "");
@@ -496,7 +132,7 @@ void write_text(std::ostream& out, const std::string& file, const methods::Ident
   }
 }
 
-Json write_json(const methods::Identification& id, const Table& t) {
+Json write_json(const methods::Identification& id, const derivation::MatrixTable& t) {
   Json j;
   j["matches"] = Json::array();
   for (const auto& m : id.matches) {
@@ -518,10 +154,7 @@ Json write_json(const methods::Identification& id, const Table& t) {
       entry["verdict"] = trig::to_string(e.verdict.verdict());
       entry["reason"] = e.verdict.reason();
       if (const auto& c = e.verdict.counterexample()) {
-        Json angles = Json::object();
-        for (const auto& a : c->angles) angles[a.name] = a.degrees;
-        entry["counterexample"] = {
-            {"angles_degrees", angles}, {"table", c->left_value}, {"expected", c->right_value}};
+        entry["counterexample"] = report::counterexample_json(*c);  // left: the table's entry
       }
       nearest["disagreeing"].push_back(std::move(entry));
     }
@@ -531,13 +164,17 @@ Json write_json(const methods::Identification& id, const Table& t) {
 }
 
 int run_identify(const IdentifySettings& settings, Streams streams) {
-  Table table;
+  derivation::LoadLimits limits;
+  limits.max_file_bytes = settings.limits.max_file_bytes;
+  limits.expressions = settings.limits.limits;
+  std::optional<derivation::MatrixTable> loaded;
   try {
-    table = read_table(settings.file, settings);
-  } catch (const InputError& e) {
+    loaded.emplace(derivation::load_matrix_table(settings.file, limits));
+  } catch (const derivation::LoadError& e) {
     for (const auto& line : e.lines()) streams.err << line << '\n';
     return exit_bad_input;
   }
+  const derivation::MatrixTable& table = *loaded;
   methods::IdentifyOptions options;
   options.decide.work_units = settings.limits.work_units;
   options.negated_angles = !settings.no_negated;

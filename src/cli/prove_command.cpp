@@ -11,6 +11,7 @@
 #include "cli/limit_options.hpp"
 #include "expr/parser.hpp"
 #include "expr/printer.hpp"
+#include "report/counterexample_json.hpp"
 #include "trig/decide.hpp"
 
 namespace dc::cli {
@@ -96,19 +97,7 @@ nlohmann::json to_json(const trig::IdentityVerdict& v, const ProveOptions& o,
   for (const auto& s : v.radicand_conditions()) {
     j["radicand_conditions"].push_back(show(s, symbols));
   }
-  if (const auto& c = v.counterexample()) {
-    nlohmann::json angles = nlohmann::json::object();
-    nlohmann::json exact_values = nlohmann::json::object();
-    for (const auto& a : c->angles) {
-      angles[a.name] = a.degrees;
-      if (!a.exact_degrees) exact_values[a.name] = a.exact_value;
-    }
-    j["counterexample"] = {{"degrees", angles},
-                           {"left", c->left_value},
-                           {"right", c->right_value},
-                           {"exact", c->exact},
-                           {"exact_values", exact_values}};
-  }
+  if (const auto& c = v.counterexample()) j["counterexample"] = report::counterexample_json(*c);
   if (v.left_normal_form() && v.right_normal_form()) {
     j["normal_forms"] = {{"left", show_fraction(*v.left_normal_form(), symbols)},
                          {"right", show_fraction(*v.right_normal_form(), symbols)}};

@@ -11,5 +11,7 @@ add_library(dc_methods STATIC
   # Angle-recovery formulas read off the proved matrix structure.
   inverse.cpp
   # Randomized modular test for long chains; uses only trig/modular_field.
-  modular_rotation.cpp)
+  modular_rotation.cpp
+  # The chain of a sequence with named angles, tested passive or active.
+  modular_chain.cpp)
 target_link_libraries(dc_methods PUBLIC dc_trig PRIVATE dc_warnings)

@@ -9,6 +9,13 @@ add_library(dc_report STATIC
   xml_text.cpp
   text_writer.cpp
   json_writer.cpp
+  counterexample_json.cpp
+  # derivcheck matrix: text, JSON and code of a matrix and its claims.
+  matrix_header.cpp
+  matrix_claims_output.cpp
+  matrix_code.cpp
+  matrix_writer.cpp
+  matrix_inverse_writer.cpp
   junit_writer.cpp
   sarif_writer.cpp
   github_writer.cpp

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/claim_text.hpp"
+#include "report/counterexample_json.hpp"
 
 namespace dc::report {
 namespace {
@@ -16,31 +17,13 @@ Json position(const derivation::SourcePosition& p) {
   return Json{{"line", p.line}, {"column", p.column}};
 }
 
-// The kernel writes degrees as an integer or a decimal; JSON gets the number.
-Json degrees(const std::string& text) {
-  Json number = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  return number.is_number() ? number : Json(text);
-}
-
-void add_counterexample(Json& j, const trig::Counterexample& c) {
-  Json angles = Json::object();
-  Json exact = Json::object();
-  for (const auto& a : c.angles) {
-    angles[a.name] = degrees(a.degrees);
-    if (!a.exact_degrees && !a.exact_value.empty()) exact[a.name] = a.exact_value;
-  }
-  j["counterexample"] = angles;
-  if (!exact.empty()) j["counterexample_exact"] = exact;
-  j["values"] = Json{{"left", c.left_value}, {"right", c.right_value}};
-}
-
 Json claim_json(const kernel::ClaimResult& c) {
   Json j{{"what", c.what()},
          {"verdict", trig::to_string(c.verdict())},
          {"message", c.message()},
          {"kind", kind_name(c.kind())},
          {"position", position(c.position())}};
-  if (c.counterexample()) add_counterexample(j, *c.counterexample());
+  if (c.counterexample()) j["counterexample"] = counterexample_json(*c.counterexample());
   if (c.suggestion()) j["suggestion"] = *c.suggestion();
   if (c.consequence_of()) j["consequence_of"] = *c.consequence_of();
   return j;
@@ -88,14 +71,7 @@ Json comparison_json(const kernel::Comparison& c) {
          {"verdict", trig::to_string(c.claim().verdict())},
          {"message", c.claim().message()},
          {"values", values}};
-  if (const auto& ce = c.claim().counterexample()) {
-    Json point;
-    add_counterexample(point, *ce);
-    j["counterexample"] = point["counterexample"];
-    if (point.contains("counterexample_exact"))
-      j["counterexample_exact"] = point["counterexample_exact"];
-    j["counterexample_values"] = point["values"];
-  }
+  if (const auto& ce = c.claim().counterexample()) j["counterexample"] = counterexample_json(*ce);
   return j;
 }
 
