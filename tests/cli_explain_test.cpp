@@ -95,8 +95,8 @@ TEST(CliTeaching, JsonCarriesTheCounterexampleAndTheSuggestion) {
       EXPECT_EQ(step.at("id"), "a21");
       EXPECT_EQ(claim.at("verdict"), "REFUTED");
       EXPECT_EQ(claim.at("suggestion"), "90deg + kappa");
-      EXPECT_TRUE(claim.at("counterexample").at("kappa").is_number());
-      EXPECT_EQ(claim.at("counterexample").at("kappa"), 45);
+      // The one counterexample shape (report/counterexample_json.hpp).
+      EXPECT_EQ(claim.at("counterexample").at("degrees").at("kappa"), "45");
     }
     for (const auto& claim : step.at("claims")) {
       if (claim.at("kind") == "instance" && claim.at("verdict") != "PROVED") {
