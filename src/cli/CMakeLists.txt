@@ -5,6 +5,7 @@ add_library(dc_cli STATIC
   limit_options.cpp
   prove_command.cpp
   matrix_command.cpp
+  matrix_request.cpp
   verify_command.cpp
   check_paths.cpp
   report_command.cpp

@@ -13,5 +13,7 @@ add_library(dc_methods STATIC
   # Randomized modular test for long chains; uses only trig/modular_field.
   modular_rotation.cpp
   # The chain of a sequence with named angles, tested passive or active.
-  modular_chain.cpp)
+  modular_chain.cpp
+  # Which decided claims answer which question of a summary.
+  questions.cpp)
 target_link_libraries(dc_methods PUBLIC dc_trig PRIVATE dc_warnings)

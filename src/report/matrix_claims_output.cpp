@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "methods/questions.hpp"
 #include "report/counterexample_json.hpp"
 #include "report/matrix_header.hpp"
 
@@ -26,6 +27,10 @@ bool ran_out(const methods::MatrixClaims& claims) {
          });
 }
 
+std::size_t proved_count(const methods::MatrixClaims& claims) {
+  return methods::proved_questions(methods::claim_questions(claims));
+}
+
 }  // namespace
 
 std::string claim_line(const methods::MatrixClaim& c, const std::string& statement) {
@@ -36,13 +41,6 @@ std::string claim_line(const methods::MatrixClaim& c, const std::string& stateme
     line += " (" + counterexample_text(*c.decision()->counterexample()) + ")";
   }
   return line;
-}
-
-std::size_t proved_count(const methods::MatrixClaims& claims) {
-  const auto all = claims.claims();
-  return static_cast<std::size_t>(std::count_if(
-      all.begin(), all.end(),
-      [](const methods::MatrixClaim* c) { return c->verdict() == trig::Verdict::proved; }));
 }
 
 void write_claims_summary(std::ostream& out, const methods::MatrixClaims& claims,

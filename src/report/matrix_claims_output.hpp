@@ -28,8 +28,6 @@ struct ClaimsText {
 /// "STATEMENT: VERDICT" and, unless PROVED, why (or the counterexample).
 [[nodiscard]] std::string claim_line(const methods::MatrixClaim& c, const std::string& statement);
 
-[[nodiscard]] std::size_t proved_count(const methods::MatrixClaims& claims);
-
 /// "summary: ...: VERDICT (k of n claims proved)", and a hint when the work
 /// budget ran out.
 void write_claims_summary(std::ostream& out, const methods::MatrixClaims& claims,

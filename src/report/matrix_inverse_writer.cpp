@@ -3,10 +3,12 @@
 #include <cstddef>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "expr/printer.hpp"
+#include "methods/questions.hpp"
 #include "report/matrix_claims_output.hpp"
 #include "trig/verdict.hpp"
 
@@ -90,8 +92,6 @@ void write_inverse(std::ostream& out, const MatrixOutput& o, const methods::Inve
   }
   out << "\nstructure the formulas read, decided exactly by the trig normal form:\n";
   for (const auto* c : f.structure.claims()) out << "  " << claim_line(*c, structure(*c)) << '\n';
-  std::size_t proved = proved_count(f.structure);
-  std::size_t total = f.structure.claims().size();
   for (const auto& g : f.gimbal) {
     const std::string condition = methods::gimbal_condition(f, g) + ": ";
     for (const auto* c : g.entries.claims()) {
@@ -105,12 +105,11 @@ void write_inverse(std::ostream& out, const MatrixOutput& o, const methods::Inve
         out << "    " << claim_line(*c, c->statement()) << '\n';
       }
     }
-    proved += proved_count(g.entries) + (g.invariance.all_proved() ? 1 : 0);
-    total += g.entries.claims().size() + 1;
   }
+  const std::vector<methods::Question> questions = methods::inverse_questions(f);
   out << "summary: the structure the formulas read: " << trig::to_string(f.verdict()) << " ("
-      << proved << " of " << total << " claims proved); the formulas follow from it where "
-      << factor << " > 0\n";
+      << methods::proved_questions(questions) << " of " << questions.size()
+      << " claims proved); the formulas follow from it where " << factor << " > 0\n";
 }
 
 }  // namespace dc::report
