@@ -28,3 +28,8 @@ target_link_libraries(dc_derivation PUBLIC dc_derivation_model dc_diag
 # definition, like the kernel's (src/kernel/CMakeLists.txt).
 target_include_directories(dc_derivation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_compile_definitions(dc_derivation PRIVATE DC_DERIVATION_INTERNAL)
+
+
+# The table `derivcheck identify` reads (JSON, with positions).
+target_sources(dc_derivation PRIVATE matrix_table.cpp)
+target_link_libraries(dc_derivation PRIVATE nlohmann_json::nlohmann_json)
