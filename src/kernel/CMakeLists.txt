@@ -5,12 +5,14 @@ add_library(dc_kernel STATIC
   completeness.cpp
   corrections.cpp
   decide_claim.cpp
+  instance_rewrites.cpp
   model_shape.cpp
   products.cpp
   ranges.cpp
   reference.cpp
   result_maker.cpp
   spherical.cpp
+  spherical_rules.cpp
   spherical_suggestions.cpp
   substitution.cpp)
 target_link_libraries(dc_kernel PUBLIC dc_sphere dc_methods dc_derivation_model PRIVATE dc_warnings)

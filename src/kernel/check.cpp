@@ -38,7 +38,11 @@ CheckedDerivation check(std::shared_ptr<const derivation::Derivation> model,
           }
         }
         setup.push_back(ledger.coverage());
-        return detail::ResultMaker::derivation(model, std::move(setup), std::move(steps), matrix);
+        CheckedDerivation d =
+            detail::ResultMaker::derivation(model, std::move(setup), std::move(steps), matrix);
+        detail::ResultMaker::set_construction(d, checker.construction(),
+                                              checker.construction_failure());
+        return d;
       }
       case derivation::Method::matrix_product:
         return detail::check_products(context, model);

@@ -9,10 +9,10 @@ namespace dc::kernel::detail {
 namespace {
 
 trig::DecideOptions decide_options(const CheckOptions& options, const AngleBox& box,
-                                   trig::WorkPool& pool) {
+                                   trig::WorkPool* pool) {
   trig::DecideOptions o;
   o.work_units = options.work_units;
-  o.pool = &pool;
+  o.pool = pool;
   o.domain_degrees = box.degrees();
   return o;
 }
@@ -33,10 +33,15 @@ Context::Context(const derivation::Derivation& d, const CheckOptions& options, t
       options_(options),
       pool_(pool),
       box_(box_or_empty(d, box_error_)),
-      decider_(decide_options(options, box_, pool)) {}
+      decider_(decide_options(options, box_, &pool)),
+      display_decider_(decide_options(options, box_, nullptr)) {}
 
 trig::IdentityVerdict Context::decide(const GiNaC::ex& lhs, const GiNaC::ex& rhs) const {
   return decider_.decide(lhs, rhs);
+}
+
+trig::IdentityVerdict Context::decide_display(const GiNaC::ex& lhs, const GiNaC::ex& rhs) const {
+  return display_decider_.decide(lhs, rhs);
 }
 
 namespace {

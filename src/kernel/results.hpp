@@ -13,6 +13,7 @@
 #include <ginac/ginac.h>
 
 #include "derivation/model.hpp"
+#include "sphere/construction.hpp"
 #include "trig/verdict.hpp"
 
 namespace dc::kernel {
@@ -38,6 +39,14 @@ enum class ClaimKind {
   structure,       ///< the step's labels fit together (target, arc, triangle)
 };
 
+/// One shifted sine or cosine of a step's instance replaced by its exact
+/// value, e.g. cos(90deg + phi) = -sin(phi), proved by the kernel.
+struct Rewrite {
+  GiNaC::ex from;
+  GiNaC::ex to;
+  cln::cl_RA pi_multiple;  ///< the shift of the angle, in units of pi
+};
+
 class [[nodiscard]] ClaimResult {
  public:
   /// Short statement, e.g. "side x*z*' = 90deg".
@@ -57,6 +66,9 @@ class [[nodiscard]] ClaimResult {
   /// For a failure that follows from an earlier failing claim of the same
   /// step (an instance built on a wrong side, say): that claim's what().
   [[nodiscard]] const std::optional<std::string>& consequence_of() const { return consequence_of_; }
+  /// The claim of the model this result checks (a side, angle, right angle
+  /// or pole a step states), else null. Points into CheckedDerivation::model().
+  [[nodiscard]] const derivation::Claim* model_claim() const { return model_claim_; }
 
  private:
   friend class detail::ResultMaker;
@@ -69,6 +81,7 @@ class [[nodiscard]] ClaimResult {
   std::optional<trig::Counterexample> counterexample_;
   std::optional<std::string> suggestion_;
   std::optional<std::string> consequence_of_;
+  const derivation::Claim* model_claim_ = nullptr;
 };
 
 class [[nodiscard]] StepResult {
@@ -82,6 +95,16 @@ class [[nodiscard]] StepResult {
   /// PROVED when every claim is; REFUTED when one is; UNPROVED otherwise.
   [[nodiscard]] Verdict verdict() const { return verdict_; }
   [[nodiscard]] const std::vector<ClaimResult>& claims() const { return claims_; }
+  /// The spherical step of the model this result checks, else null. Points
+  /// into CheckedDerivation::model().
+  [[nodiscard]] const derivation::SphericalStep* spherical_step() const { return spherical_step_; }
+  /// The middle line of the step's equation chain: each shifted sine and
+  /// cosine of the instance by its exact value (deterministic order), each
+  /// proved, and the rewritten instance, proved equal to the instance. Not
+  /// part of the verdict (display only); empty and nullopt when nothing is
+  /// shifted or a line was not proved.
+  [[nodiscard]] const std::vector<Rewrite>& rewrites() const { return rewrites_; }
+  [[nodiscard]] const std::optional<GiNaC::ex>& rewritten() const { return rewritten_; }
 
  private:
   friend class detail::ResultMaker;
@@ -90,6 +113,9 @@ class [[nodiscard]] StepResult {
   derivation::SourcePosition position_;
   Verdict verdict_ = Verdict::unproved;
   std::vector<ClaimResult> claims_;
+  const derivation::SphericalStep* spherical_step_ = nullptr;
+  std::vector<Rewrite> rewrites_;
+  std::optional<GiNaC::ex> rewritten_;
 };
 
 /// One derivation file, checked.
@@ -110,6 +136,11 @@ class [[nodiscard]] CheckedDerivation {
   }
   /// Work units its proofs drew from the file's total (--max-total-work).
   [[nodiscard]] std::uint64_t work_spent() const { return work_spent_; }
+  /// A spherical derivation's points, exact, as the kernel built them once
+  /// (empty for the other methods). When a point could not be built: the
+  /// points before it, and construction_failure() says why.
+  [[nodiscard]] const sphere::Construction& construction() const { return construction_; }
+  [[nodiscard]] const std::string& construction_failure() const { return construction_failure_; }
 
  private:
   friend class detail::ResultMaker;
@@ -121,6 +152,8 @@ class [[nodiscard]] CheckedDerivation {
   std::vector<StepResult> steps_;
   std::array<std::array<std::optional<GiNaC::ex>, 3>, 3> matrix_;
   std::uint64_t work_spent_ = 0;
+  sphere::Construction construction_;
+  std::string construction_failure_;
 };
 
 /// The methods compared entry by entry: a_ij of every derivation stating it.

@@ -9,7 +9,6 @@
 #include "report/notation.hpp"
 #include "report/simplification.hpp"
 #include "sphere/construction.hpp"
-#include "trig/budget.hpp"
 
 namespace dc::report {
 namespace {
@@ -39,11 +38,10 @@ Span verdict_span(Verdict v) {
   return strong("?");
 }
 
-const ClaimResult* result_at(const StepResult& step, const derivation::SourcePosition& p) {
+// The kernel's result for a claim of the step's model.
+const ClaimResult* result_for(const StepResult& step, const Claim& claim) {
   for (const auto& c : step.claims())
-    if (c.position() == p && (c.kind() == ClaimKind::side || c.kind() == ClaimKind::angle ||
-                              c.kind() == ClaimKind::right_angle || c.kind() == ClaimKind::pole))
-      return &c;
+    if (c.model_claim() == &claim) return &c;
   return nullptr;
 }
 
@@ -166,7 +164,8 @@ void verdict_summary(Document& doc, const VerificationReport& report) {
       {text("Overall: "), verdict_span(overall), text(". " + summary_line(report) + ".")});
 }
 
-void construction(Document& doc, const Derivation& d) {
+void construction(Document& doc, const kernel::CheckedDerivation& checked) {
+  const Derivation& d = checked.model();
   doc.heading(1, {text("The construction")});
   doc.paragraph({text("The original axes pierce the unit sphere at "),
                  math(label_latex(d.old_axes[0].text) + ", " + label_latex(d.old_axes[1].text) +
@@ -175,24 +174,20 @@ void construction(Document& doc, const Derivation& d) {
                       "(right-hand rule) about the axis through another. Coordinates are exact, "
                       "in the original axes.")});
   doc.figure(figure_path(1), {text("Fig. 1. The original axes and the three rotations.")});
-  sphere::Construction c;
-  trig::Budget budget;
+  // The points as the kernel built them; one it could not build says why.
+  const sphere::Construction& c = checked.construction();
   std::vector<std::vector<Paragraph>> rows{
       {{text("Point")}, {text("Defined as")}, {text("Coordinates")}}};
   for (const auto& p : d.points) {
     Paragraph definition;
-    try {
-      if (p.kind == derivation::Point::Kind::axis) {
-        c.add_axis(p.name.text, p.axis);
-        definition = {text(std::string("the original ") + p.axis + "-axis")};
-      } else {
-        c.add_rotated(p.name.text, p.rotate.text, p.about.text, p.angle->value, budget);
-        definition = {math(label_latex(p.rotate.text)), text(" turned about "),
-                      math(label_latex(p.about.text)), text(" by "),
-                      math(latex_angle(p.angle->value, *d.symbols))};
-      }
-    } catch (const std::exception& e) {
-      definition = {text(std::string("(not built: ") + e.what() + ")")};
+    if (!c.has(p.name.text)) {
+      definition = {text("(not built: " + checked.construction_failure() + ")")};
+    } else if (p.kind == derivation::Point::Kind::axis) {
+      definition = {text(std::string("the original ") + p.axis + "-axis")};
+    } else {
+      definition = {math(label_latex(p.rotate.text)), text(" turned about "),
+                    math(label_latex(p.about.text)), text(" by "),
+                    math(latex_angle(p.angle->value, *d.symbols))};
     }
     std::string coordinates;
     if (c.has(p.name.text)) {
@@ -247,8 +242,8 @@ void direction_cosines(Document& doc, const Derivation& d) {
   });
 }
 
-void step_section(Document& doc, const CheckedFile& file, const derivation::SphericalStep& s,
-                  const StepResult& result) {
+void step_section(Document& doc, const CheckedFile& file, const StepResult& result) {
+  const derivation::SphericalStep& s = *result.spherical_step();
   const Derivation& d = file.derivation.model();
   const expr::SymbolTable& symbols = *d.symbols;
   Paragraph heading{
@@ -281,7 +276,7 @@ void step_section(Document& doc, const CheckedFile& file, const derivation::Sphe
     std::vector<std::vector<Paragraph>> rows{
         {{text("Claim")}, {text("Value")}, {text("Why")}, {text("Checked")}}};
     for (const auto& c : s.claims) {
-      const ClaimResult* r = result_at(result, c.position);
+      const ClaimResult* r = result_for(result, c);
       Paragraph value;
       if (c.value) value = {math(latex_angle(c.value->value, symbols))};
       if (c.kind == Claim::Kind::right_angle) value = {math("90^\\circ")};
@@ -294,7 +289,7 @@ void step_section(Document& doc, const CheckedFile& file, const derivation::Sphe
   doc.paragraph({strong("Rule."), text(std::string(" ") + rule_description(s.rule.text))});
   doc.display_math({rule_formula(s.rule.text)});
   doc.paragraph({text("Applied to the claims, as the paper writes it:")});
-  const Simplification simplification = simplify_instance(s.instance.value);
+  const Simplification simplification = simplification_of(result);
   std::vector<std::string> chain{entry_latex(s.target.text) +
                                  " &= " + latex(s.instance.value, symbols)};
   if (!simplification.rewrites.empty() &&
@@ -473,11 +468,9 @@ Document derivation_document(const VerificationReport& report) {
   if (spherical) introduction(doc, *spherical);
   verdict_summary(doc, report);
   if (spherical) {
-    const Derivation& d = spherical->derivation.model();
-    construction(doc, d);
-    direction_cosines(doc, d);
-    for (std::size_t i = 0; i < d.spherical_steps.size(); ++i)
-      step_section(doc, *spherical, d.spherical_steps[i], spherical->derivation.steps()[i]);
+    construction(doc, spherical->derivation);
+    direction_cosines(doc, spherical->derivation.model());
+    for (const auto& step : spherical->derivation.steps()) step_section(doc, *spherical, step);
     rotation_matrix(doc, *spherical);
   }
   doc.heading(1, {text("The other two methods")});

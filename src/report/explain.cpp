@@ -46,13 +46,10 @@ std::string rule_words(const std::string& rule) {
   return rule;
 }
 
-const kernel::ClaimResult* result_at(const kernel::StepResult& step,
-                                     const derivation::SourcePosition& p) {
+// The kernel's result for a claim of the step's model.
+const kernel::ClaimResult* result_for(const kernel::StepResult& step, const Claim& claim) {
   for (const auto& c : step.claims())
-    if (c.position() == p &&
-        (c.kind() == kernel::ClaimKind::side || c.kind() == kernel::ClaimKind::angle ||
-         c.kind() == kernel::ClaimKind::right_angle || c.kind() == kernel::ClaimKind::pole))
-      return &c;
+    if (c.model_claim() == &claim) return &c;
   return nullptr;
 }
 
@@ -78,10 +75,12 @@ std::string claim_words(const Claim& c, const Derivation& d) {
 }  // namespace
 
 std::optional<std::size_t> find_step(const kernel::CheckedDerivation& d, const std::string& step) {
-  const auto& steps = d.model().spherical_steps;
+  const auto& steps = d.steps();
   for (std::size_t i = 0; i < steps.size(); ++i) {
-    const std::string& eq = steps[i].equation;
-    if (steps[i].id.text == step || eq == step || eq == "(" + step + ")") return i;
+    const derivation::SphericalStep* s = steps[i].spherical_step();
+    if (s == nullptr) continue;
+    const std::string& eq = s->equation;
+    if (s->id.text == step || eq == step || eq == "(" + step + ")") return i;
   }
   return std::nullopt;
 }
@@ -89,8 +88,8 @@ std::optional<std::size_t> find_step(const kernel::CheckedDerivation& d, const s
 std::string explain_step(const kernel::CheckedDerivation& checked, std::size_t index,
                          const std::string& file) {
   const Derivation& d = checked.model();
-  const auto& s = d.spherical_steps[index];
   const auto& r = checked.steps()[index];
+  const auto& s = *r.spherical_step();
   const std::size_t row = static_cast<std::size_t>(s.target.text[1] - '1');
   const std::size_t column = static_cast<std::size_t>(s.target.text[2] - '1');
   std::string out;
@@ -114,7 +113,7 @@ std::string explain_step(const kernel::CheckedDerivation& checked, std::size_t i
 
   out += "Why each side and angle has its value:\n";
   for (const auto& c : s.claims) {
-    const kernel::ClaimResult* result = result_at(r, c.position);
+    const kernel::ClaimResult* result = result_for(r, c);
     out += "  " + claim_words(c, d) + "\n      because " + c.why + "\n";
     if (result) {
       out += "      checked: " + std::string(trig::to_string(result->verdict())) + " - " +
@@ -128,7 +127,7 @@ std::string explain_step(const kernel::CheckedDerivation& checked, std::size_t i
   out += "Applied to the claims, as the paper writes it:\n  " + s.target.text + " = " +
          show(s.instance.value, d) + "\n\n";
 
-  const Simplification simplification = simplify_instance(s.instance.value);
+  const Simplification simplification = simplification_of(r);
   if (!simplification.rewrites.empty()) {
     out += "Simplifying:\n";
     for (const auto& w : simplification.rewrites)
@@ -155,9 +154,10 @@ std::string explain_step(const kernel::CheckedDerivation& checked, std::size_t i
 
 std::string step_figure_svg(const kernel::CheckedDerivation& checked, std::size_t index) {
   const Derivation& d = checked.model();
-  const auto& step = d.spherical_steps[index];
+  const auto& step = *checked.steps()[index].spherical_step();
   for (const auto& spec : derivation_figures(d)) {
-    if (step.figure && spec.number == *step.figure) return render_figure(drawing_points(d), spec);
+    if (step.figure && spec.number == *step.figure)
+      return render_figure(drawing_points(checked), spec);
   }
   throw std::invalid_argument("step " + step.id.text + " has no figure");
 }

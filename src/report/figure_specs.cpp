@@ -7,7 +7,6 @@
 #include "figures/projection.hpp"
 #include "figures/render.hpp"
 #include "sphere/construction.hpp"
-#include "trig/budget.hpp"
 
 namespace dc::report {
 namespace {
@@ -144,17 +143,9 @@ std::map<std::string, double> drawing_angles(const derivation::Derivation& d) {
   return angles;
 }
 
-std::map<std::string, figures::Vec3> drawing_points(const derivation::Derivation& d) {
-  sphere::Construction construction;
-  trig::Budget budget;
-  for (const auto& p : d.points) {
-    if (p.kind == derivation::Point::Kind::axis) {
-      construction.add_axis(p.name.text, p.axis);
-    } else {
-      construction.add_rotated(p.name.text, p.rotate.text, p.about.text, p.angle->value, budget);
-    }
-  }
-  return figures::evaluate_points(construction, drawing_angles(d));
+std::map<std::string, figures::Vec3> drawing_points(const kernel::CheckedDerivation& d) {
+  if (!d.construction_failure().empty()) throw sphere::BadConstruction(d.construction_failure());
+  return figures::evaluate_points(d.construction(), drawing_angles(d.model()));
 }
 
 std::string render_figure(const std::map<std::string, figures::Vec3>& points,

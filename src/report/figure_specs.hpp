@@ -10,6 +10,7 @@
 #include "derivation/model.hpp"
 #include "figures/figure.hpp"
 #include "figures/vec3.hpp"
+#include "kernel/results.hpp"
 
 namespace dc::report {
 
@@ -24,9 +25,11 @@ struct FigureSpec {
 /// The angles figures are drawn at (symbol name -> degrees).
 [[nodiscard]] std::map<std::string, double> drawing_angles(const derivation::Derivation& d);
 
-/// The derivation's points, evaluated at drawing_angles for drawing.
-/// Throws what the construction throws (a bad point, a budget).
-[[nodiscard]] std::map<std::string, figures::Vec3> drawing_points(const derivation::Derivation& d);
+/// The points the kernel built, evaluated at drawing_angles for drawing.
+/// Throws sphere::BadConstruction with the kernel's reason when it could
+/// not build them all.
+[[nodiscard]] std::map<std::string, figures::Vec3> drawing_points(
+    const kernel::CheckedDerivation& d);
 
 /// The SVG of one figure, its view turned towards its triangle.
 [[nodiscard]] std::string render_figure(const std::map<std::string, figures::Vec3>& points,

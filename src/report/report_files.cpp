@@ -21,9 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void add_figures(const derivation::Derivation& d, ReportFiles& files) {
+void add_figures(const kernel::CheckedDerivation& d, ReportFiles& files) {
   const auto points = drawing_points(d);
-  for (const auto& spec : derivation_figures(d))
+  for (const auto& spec : derivation_figures(d.model()))
     files[figure_path(spec.number)] = render_figure(points, spec);
 }
 
@@ -80,7 +80,7 @@ ReportFiles generate_report(const VerificationReport& report) {
   files["derivation.tex"] = to_latex(doc);
   for (const auto& f : report.files) {
     if (f.derivation.model().method == derivation::Method::spherical) {
-      add_figures(f.derivation.model(), files);
+      add_figures(f.derivation, files);
       break;
     }
   }

@@ -1,12 +1,14 @@
 #pragma once
 // The simplification of a rule instance, step by step, for the report: each
 // sin or cos of a shifted angle rewritten by its exact value, then the sum.
-// Display only: the kernel proves instance = result separately.
+// Only the lines the kernel proved (kernel::StepResult::rewrites) are shown.
 
 #include <string>
 #include <vector>
 
 #include <ginac/ginac.h>
+
+#include "kernel/results.hpp"
 
 namespace dc::report {
 
@@ -21,8 +23,8 @@ struct Simplification {
   GiNaC::ex rewritten;  ///< the instance with every rewrite applied
 };
 
-/// Rewrites of the shifted sines and cosines of `instance`, in a
-/// deterministic order. Empty when nothing is shifted.
-[[nodiscard]] Simplification simplify_instance(const GiNaC::ex& instance);
+/// The kernel's proved rewrites of the step's shifted sines and cosines, in
+/// its order, worded. Empty when nothing is shifted (or nothing was proved).
+[[nodiscard]] Simplification simplification_of(const kernel::StepResult& step);
 
 }  // namespace dc::report

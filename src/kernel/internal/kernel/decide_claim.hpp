@@ -30,6 +30,11 @@ class Context {
                                              const derivation::Expression& rhs) const;
   [[nodiscard]] trig::IdentityVerdict decide(const derivation::Expression& lhs,
                                              const GiNaC::ex& rhs) const;
+  /// lhs = rhs for what is only displayed (the middle line of a step's
+  /// equation chain): the same decider, but not drawn from the file's pool,
+  /// so the work a file reports is that of its verdicts alone.
+  [[nodiscard]] trig::IdentityVerdict decide_display(const GiNaC::ex& lhs,
+                                                     const GiNaC::ex& rhs) const;
   /// A budget for one piece of proof work, drawn from the file's pool too.
   [[nodiscard]] trig::Budget budget() const { return trig::Budget(options_.work_units, &pool_); }
   [[nodiscard]] const trig::WorkPool& pool() const { return pool_; }
@@ -50,6 +55,7 @@ class Context {
   std::string box_error_;
   AngleBox box_;
   trig::IdentityDecider decider_;
+  trig::IdentityDecider display_decider_;
 };
 
 }  // namespace dc::kernel::detail

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kernel/results.hpp"
@@ -41,6 +42,22 @@ class ResultMaker {
       const std::array<std::array<std::optional<GiNaC::ex>, 3>, 3>& matrix);
 
   static void set_work_spent(CheckedDerivation& d, std::uint64_t units) { d.work_spent_ = units; }
+  static void set_construction(CheckedDerivation& d, sphere::Construction construction,
+                               std::string failure) {
+    d.construction_ = std::move(construction);
+    d.construction_failure_ = std::move(failure);
+  }
+  static void set_model_claim(ClaimResult& c, const derivation::Claim& claim) {
+    c.model_claim_ = &claim;
+  }
+  static void set_model_step(StepResult& s, const derivation::SphericalStep& step) {
+    s.spherical_step_ = &step;
+  }
+  static void set_rewrites(StepResult& s, std::vector<Rewrite> rewrites,
+                           std::optional<GiNaC::ex> rewritten) {
+    s.rewrites_ = std::move(rewrites);
+    s.rewritten_ = std::move(rewritten);
+  }
 
   static OverallVerdict overall(const std::vector<const CheckedDerivation*>& derivations,
                                 const std::vector<Comparison>& comparisons,

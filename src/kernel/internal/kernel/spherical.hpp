@@ -15,6 +15,16 @@
 
 namespace dc::kernel::detail {
 
+/// The arc between a and b in either direction.
+[[nodiscard]] inline bool same_pair(const std::string& a, const std::string& b,
+                                    const std::string& p, const std::string& q) {
+  return (a == p && b == q) || (a == q && b == p);
+}
+
+[[nodiscard]] inline std::string arc_label(const std::string& a, const std::string& b) {
+  return a + b;
+}
+
 class SphericalChecker {
  public:
   explicit SphericalChecker(const Context& context);
@@ -28,8 +38,13 @@ class SphericalChecker {
   /// second derivation of its target, say).
   [[nodiscard]] StepResult check_step(const derivation::SphericalStep& s,
                                       std::optional<ClaimResult> structure) const;
+  /// The points build() made (all of them unless it failed), and why not.
+  [[nodiscard]] const sphere::Construction& construction() const { return construction_; }
+  [[nodiscard]] const std::string& construction_failure() const { return construction_failure_; }
 
  private:
+  [[nodiscard]] StepResult check_claims(const derivation::SphericalStep& s,
+                                        std::optional<ClaimResult> structure) const;
   [[nodiscard]] GiNaC::ex dot(const std::string& a, const std::string& b) const;
   [[nodiscard]] std::string simplified(const GiNaC::ex& e) const;
   [[nodiscard]] const derivation::Claim* find_arc(const derivation::SphericalStep& s,
@@ -65,6 +80,7 @@ class SphericalChecker {
                                         const std::string& b, const GiNaC::ex& arc,
                                         const std::string& order,
                                         const std::vector<ClaimResult>& claims) const;
+  // The rule's hypotheses and its instance (spherical_rules.cpp).
   void check_rule(const derivation::SphericalStep& s, const std::string& a, const std::string& b,
                   const std::string& vertex, std::vector<ClaimResult>& claims) const;
 
@@ -92,6 +108,7 @@ class SphericalChecker {
   const derivation::Derivation& model_;
   sphere::Construction construction_;
   bool built_ = false;
+  std::string construction_failure_;
   ReferenceMatrix reference_;
 };
 
