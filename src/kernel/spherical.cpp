@@ -1,22 +1,18 @@
-// Checking a spherical derivation (DESIGN.md §5): every claimed side and
-// angle against the construction, the rule's hypotheses, the instance, the
-// simplification, the target's cosine and the matrix-product element.
+// Checking a spherical derivation (docs/architecture.md): the construction,
+// every claimed side, angle and pole against it, the simplification, the
+// target's cosine and the matrix-product element. The rule's hypotheses and
+// instance are in spherical_rules.cpp, the suggestions in
+// spherical_suggestions.cpp.
 
 #include "kernel/spherical.hpp"
 
-#include <algorithm>
 #include <optional>
-#include <set>
-#include <stdexcept>
 
-#include "expr/bounded_expand.hpp"
 #include "kernel/corrections.hpp"
 #include "kernel/instance_rewrites.hpp"
 #include "kernel/reference.hpp"
 #include "kernel/result_maker.hpp"
-#include "sphere/rules.hpp"
 #include "trig/budget.hpp"
-#include "trig/internal_error.hpp"
 #include "trig/normal_form.hpp"
 #include "trig/outside_fragment.hpp"
 
