@@ -12,7 +12,7 @@ option(DERIVCHECK_TESTS "Build the test suite" ON)
 option(DERIVCHECK_BENCH "Build the Google Benchmark programs of bench/ (Debian libbenchmark-dev)" OFF)
 option(DERIVCHECK_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments our code)" OFF)
 
-# GiNaC and CLN ship pkg-config files but no CMake packages (DESIGN.md §9).
+# GiNaC and CLN ship pkg-config files but no CMake packages (docs/architecture.md, "What we measured about GiNaC").
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
@@ -48,7 +48,7 @@ if(DERIVCHECK_FUZZ)
 endif()
 
 # Layers, lowest first. Each is one library; a layer links only layers below it,
-# so the link graph enforces the direction of DESIGN.md §3.
+# so the link graph enforces the direction of docs/architecture.md, "Layers".
 add_subdirectory(src/expr)        # trusted: parser, printer, limits
 add_subdirectory(src/diag)        # untrusted: the Diagnostic type of positioned problems
 add_subdirectory(src/trig)        # trusted: normal form, modular check, verdicts

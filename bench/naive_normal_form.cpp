@@ -1,16 +1,15 @@
-// The baseline of the chain benchmark: the trig normal form of DESIGN.md §4
-// done with GiNaC's own operations, as one would write it without
-// derivcheck's kernel. For an expression in sin and cos of plain symbols:
-// expand, substitute s_k = sin(t_k), c_k = cos(t_k), and take the remainder
-// by s_k^2 + c_k^2 - 1 in s_k for each angle (the relations are a Groebner
-// basis, so the result is unique and an identity holds iff it is 0).
+// The baseline of the chain benchmark: the trig normal form of docs/architecture.md, "The kernel's
+// mathematics" done with GiNaC's own operations, as one would write it without derivcheck's kernel.
+// For an expression in sin and cos of plain symbols: expand, substitute s_k = sin(t_k), c_k =
+// cos(t_k), and take the remainder by s_k^2 + c_k^2 - 1 in s_k for each angle (the relations are a
+// Groebner basis, so the result is unique and an identity holds iff it is 0).
 //
 // `naive-normal-form N [--det]` builds the intrinsic chain of N rotations
 // about the axes x, y, z, x, ... (the same chain as `derivcheck matrix
 // xyzx...`), reducing each entry after every rotation as derivcheck does,
 // then decides the nine entries of R*R^T = I, and with --det also
-// det(R) = 1 (derivcheck's --prove orthogonal decides both; the baseline of
-// DESIGN.md §10 is R*R^T = I alone). Exit 0 when all hold.
+// det(R) = 1 (derivcheck's --prove orthogonal decides both; the benchmark's
+// baseline is R*R^T = I alone). Exit 0 when all hold.
 
 #include <algorithm>
 #include <array>

@@ -87,7 +87,8 @@ add_test(NAME ProductionBinaryCannotInjectFaults
 foreach(case IN ITEMS "kernel;result_maker;dc_report;kernel/check.hpp"
                       "trig;converter;dc_kernel;trig/decide.hpp"
                       "trig;modular_program;dc_kernel;trig/modular_check.hpp"
-                      "expr;lexer;dc_trig;expr/parser.hpp")
+                      "expr;lexer;dc_trig;expr/parser.hpp"
+                      "derivation;schema_reader;dc_report;derivation/loader.hpp")
   list(GET case 0 layer)
   list(GET case 1 header)
   list(GET case 2 outside)

@@ -1,7 +1,7 @@
-// The kernel on the paper's three derivations and on the must-fail corpus:
-// every claim of the true files is proved, every defect fails exactly its
-// step and claim, and a changed sign anywhere in the paper's file fails the
-// step it is in.
+// The kernel on the paper's three derivations: every claim of the true files
+// is proved, a range failure has its point inside the domain, and a changed
+// sign anywhere in the paper's file fails the step it is in (the must-fail
+// corpus itself: tests/corpus_must_fail_test.cpp).
 
 #include <algorithm>
 #include <fstream>
@@ -15,6 +15,7 @@
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
 #include "support/derivation_mutants.hpp"
+#include "support/must_fail_corpus.hpp"
 #include "support/test_support.hpp"
 
 namespace dc::kernel {
@@ -24,9 +25,12 @@ const std::string spherical = "derivations/tewinkel-1963-spherical.toml";
 const std::string products = "derivations/harris-1962-matrix-product.toml";
 const std::string substitution = "derivations/harris-1962-substitution.toml";
 
+CheckedDerivation check_path(const std::string& path) {
+  return check(std::make_shared<derivation::Derivation>(derivation::load_file(path)));
+}
+
 CheckedDerivation check_file(const std::string& relative) {
-  return check(
-      std::make_shared<derivation::Derivation>(derivation::load_file(test::source_path(relative))));
+  return check_path(test::source_path(relative));
 }
 
 CheckedDerivation check_text(const std::string& text) {
@@ -96,7 +100,7 @@ TEST(KernelCheck, TheOverallVerdictCombinesDerivationsComparisonsAndUncheckedFil
   const auto comparisons = compare_methods({&s, &p});
   EXPECT_TRUE(overall_verdict({&s, &p}, comparisons, 0).proved());
   EXPECT_EQ(overall_verdict({&s, &p}, comparisons, 1).verdict(), Verdict::unproved);
-  const CheckedDerivation wrong = check_file("tests/corpus/fail/side-outside-range.toml");
+  const CheckedDerivation wrong = check_path(test::must_fail_file("side-outside-range"));
   ASSERT_EQ(wrong.verdict(), Verdict::refuted);
   EXPECT_EQ(overall_verdict({&s, &wrong, &p}, comparisons, 1).verdict(), Verdict::refuted);
 }
@@ -131,57 +135,8 @@ TEST(KernelCheck, MethodsAreComparedOnlyWithinOneConvention) {
   for (const auto& c : own) EXPECT_EQ(c.claim().verdict(), Verdict::proved) << c.entry();
 }
 
-struct Defect {
-  const char* file;
-  const char* step;
-  const char* claim;  ///< the start of the failing claim's statement
-};
-
-void PrintTo(const Defect& d, std::ostream* out) { *out << d.file; }
-
-class KernelFailCorpus : public ::testing::TestWithParam<Defect> {};
-
-TEST_P(KernelFailCorpus, FailsExactlyItsStepAndClaim) {
-  const Defect& defect = GetParam();
-  const CheckedDerivation d = check_file(std::string("tests/corpus/fail/") + defect.file);
-  EXPECT_EQ(d.verdict(), Verdict::refuted);
-  EXPECT_EQ(test::failing_steps(d), std::set<std::string>{defect.step});
-  bool found = false;
-  for (const auto& s : d.steps()) {
-    for (const auto& c : s.claims()) {
-      if (s.id() == defect.step && c.what().rfind(defect.claim, 0) == 0) {
-        found = true;
-        EXPECT_EQ(c.verdict(), Verdict::refuted) << c.message();
-      }
-    }
-  }
-  EXPECT_TRUE(found) << "no claim starting with: " << defect.claim;
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Defects, KernelFailCorpus,
-    ::testing::Values(
-        Defect{"wrong-side.toml", "a21", "side x*'y = 90deg - kappa"},
-        Defect{"wrong-angle.toml", "a22", "angle yy*'y* = 90deg - phi"},
-        Defect{"right-angle-at-wrong-vertex.toml", "a11", "right angle x*'xx* at x"},
-        Defect{"wrong-rule.toml", "a22", "right angle at y*', opposite the hypotenuse yy*"},
-        Defect{"instance-not-rule.toml", "a12", "instance cos(omega)*cos(90deg - kappa)"},
-        Defect{"wrong-simplification.toml", "a23",
-               "instance cos(90deg - omega)*cos(kappa) + sin(90deg - omega)*cos(90deg - phi)*"
-               "sin(kappa) = "},
-        Defect{"wrong-target.toml", "a32", "arc zy* is the target a23"},
-        Defect{"side-outside-range.toml", "a31", "side x*z = -90deg + phi"},
-        Defect{"duplicate-entry.toml", "a31-again", "a31 is derived once"},
-        Defect{"angle-at-the-wrong-vertex.toml", "a22", "angle y*'yy* = 90deg + phi"}),
-    [](const ::testing::TestParamInfo<Defect>& case_info) {
-      std::string name = case_info.param.file;
-      name = name.substr(0, name.find('.'));
-      std::replace(name.begin(), name.end(), '-', '_');
-      return name;
-    });
-
 TEST(KernelCheck, ARangeFailureGivesAPointInsideTheDomain) {
-  const CheckedDerivation d = check_file("tests/corpus/fail/side-outside-range.toml");
+  const CheckedDerivation d = check_path(test::must_fail_file("side-outside-range"));
   for (const auto& c : d.steps()[0].claims()) {
     if (c.verdict() != Verdict::refuted) continue;
     ASSERT_TRUE(c.counterexample());

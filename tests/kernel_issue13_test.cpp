@@ -13,6 +13,7 @@
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
 #include "support/derivation_mutants.hpp"
+#include "support/must_fail_corpus.hpp"
 #include "support/test_support.hpp"
 #include "trig/internal_error.hpp"
 
@@ -28,9 +29,12 @@ CheckedDerivation check_text(const std::string& text) {
       std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
 }
 
+CheckedDerivation check_path(const std::string& path) {
+  return check(std::make_shared<derivation::Derivation>(derivation::load_file(path)));
+}
+
 CheckedDerivation check_file(const std::string& relative) {
-  return check(
-      std::make_shared<derivation::Derivation>(derivation::load_file(test::source_path(relative))));
+  return check_path(test::source_path(relative));
 }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -270,7 +274,7 @@ TEST(KernelAngles, ATrueAngleIsProvedWithASideClaimedInAnotherStep) {
 }
 
 TEST(KernelAngles, RegressionAFalseAngleAtTheWrongVertexIsRefuted) {
-  const CheckedDerivation d = check_file("tests/corpus/fail/angle-at-the-wrong-vertex.toml");
+  const CheckedDerivation d = check_path(test::must_fail_file("angle-at-the-wrong-vertex"));
   EXPECT_EQ(test::failing_steps(d), std::set<std::string>{"a22"});
   const ClaimResult* c = claim_of(d, "a22", "angle y*'yy* = 90deg + phi");
   ASSERT_NE(c, nullptr);
@@ -292,7 +296,7 @@ TEST(KernelAngles, RegressionAFalseAngleAtTheWrongVertexIsRefuted) {
 // ------------------------------------------------------ the must-fail files
 
 TEST(KernelIssue13Corpus, MissingEntryFailsAtTheMethod) {
-  const CheckedDerivation d = check_file("tests/corpus/fail/missing-entry.toml");
+  const CheckedDerivation d = check_path(test::must_fail_file("missing-entry"));
   EXPECT_EQ(d.verdict(), Verdict::refuted);
   EXPECT_TRUE(test::failing_steps(d).empty());
   EXPECT_EQ(coverage(d).verdict(), Verdict::refuted);
@@ -303,8 +307,7 @@ TEST(KernelIssue13Corpus, MissingEntryFailsAtTheMethod) {
 TEST(KernelIssue13Corpus, VerifyOfADirectorySaysWhichFileLacksWhat) {
   const test::TempDir dir;
   (void)dir.file("complete.toml", test::read_text(test::source_path(spherical)));
-  (void)dir.file("missing.toml",
-                 test::read_text(test::source_path("tests/corpus/fail/missing-entry.toml")));
+  (void)dir.file("missing.toml", test::read_text(test::must_fail_file("missing-entry")));
   const test::RunResult r = test::run_derivcheck({"verify", dir.path()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("missing.toml:7:10: REFUTED: the file derives each of the 9 entries of the "
@@ -315,7 +318,7 @@ TEST(KernelIssue13Corpus, VerifyOfADirectorySaysWhichFileLacksWhat) {
 }
 
 TEST(KernelIssue13Corpus, UnstatedRightAngleLeavesItsStepUnproved) {
-  const CheckedDerivation d = check_file("tests/corpus/fail/unstated-right-angle.toml");
+  const CheckedDerivation d = check_path(test::must_fail_file("unstated-right-angle"));
   EXPECT_EQ(d.verdict(), Verdict::unproved);
   EXPECT_EQ(test::failing_steps(d), std::set<std::string>{"a11"});
   const ClaimResult* h = claim_of(d, "a11", "right angle at x*', opposite the hypotenuse xx*");

@@ -13,6 +13,7 @@
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
 #include "report/report_files.hpp"
+#include "support/must_fail_corpus.hpp"
 #include "support/test_support.hpp"
 
 namespace dc::report {
@@ -32,13 +33,17 @@ void write(const fs::path& p, const std::string& content) {
   std::ofstream(p, std::ios::binary) << content;
 }
 
-// A report of one file, shown under `display` as the user would give it.
-VerificationReport report_of(const std::string& relative, const std::string& display) {
+// A report of the file at `path`, shown under `display` as the user would give it.
+VerificationReport report_of_path(const std::string& path, const std::string& display) {
   VerificationReport r;
-  auto model =
-      std::make_shared<derivation::Derivation>(derivation::load_file(test::source_path(relative)));
+  auto model = std::make_shared<derivation::Derivation>(derivation::load_file(path));
   r.files.push_back({display, kernel::check(model)});
   return r;
+}
+
+// The same for a file of the source tree.
+VerificationReport report_of(const std::string& relative, const std::string& display) {
+  return report_of_path(test::source_path(relative), display);
 }
 
 TEST(ReportDocument, MatchesTheGoldenFiles) {
@@ -91,15 +96,14 @@ TEST(ReportDocument, TheMarkdownFollowsThePaper) {
 }
 
 TEST(ReportDocument, AFailedStepIsRenderedAndMarked) {
-  const ReportFiles files = generate_report(
-      report_of("tests/corpus/fail/wrong-angle.toml", "tests/corpus/fail/wrong-angle.toml"));
+  const std::string wrong_angle = test::must_fail_file("wrong-angle");
+  const ReportFiles files = generate_report(report_of_path(wrong_angle, wrong_angle));
   const std::string& md = files.at("README.md");
   const auto heading = md.find("## Eq. (6)");
   ASSERT_NE(heading, std::string::npos);
   EXPECT_NE(md.find("**✗ REFUTED**", heading), std::string::npos);
   // Markdown escapes the stars of the labels.
-  EXPECT_NE(md.find("angle yy\\*'y\\* = 90deg - phi (tests/corpus/fail/wrong-angle.toml:"),
-            std::string::npos);
+  EXPECT_NE(md.find("angle yy\\*'y\\* = 90deg - phi (" + wrong_angle + ":"), std::string::npos);
   EXPECT_NE(md.find("counterexample:"), std::string::npos);
   // The other steps are still there, proved.
   EXPECT_NE(md.find("## Eq. (7)"), std::string::npos);
@@ -165,9 +169,8 @@ TEST(ReportCommand, BadInputLeavesTheOldReportIntact) {
 
 TEST(ReportCommand, AFailingDerivationStillRendersAndExitsOne) {
   const fs::path out = test::make_temp_dir();
-  const test::RunResult r =
-      test::run_derivcheck({"report", test::source_path("tests/corpus/fail/wrong-angle.toml"),
-                            "--out", out.string(), "--no-pdf"});
+  const test::RunResult r = test::run_derivcheck(
+      {"report", test::must_fail_file("wrong-angle"), "--out", out.string(), "--no-pdf"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(read(out / "README.md").find("**✗ REFUTED**"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "figures" / "fig-06.svg"));

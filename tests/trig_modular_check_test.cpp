@@ -1,5 +1,5 @@
-// Tests of the independent modular identity check (DESIGN.md §4) and of the
-// modular field it is built on.
+// Tests of the independent modular identity check (docs/architecture.md, "The kernel's
+// mathematics") and of the modular field it is built on.
 
 #include <array>
 #include <string>

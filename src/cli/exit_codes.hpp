@@ -1,5 +1,5 @@
 #pragma once
-// Exit codes of the command-line contract (DESIGN.md §7).
+// Exit codes of the command-line contract (docs/architecture.md, "The command-line contract").
 
 namespace dc::cli {
 

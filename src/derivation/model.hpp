@@ -180,7 +180,8 @@ struct Derivation {
   SourcePosition method_position;
   std::vector<Angle> angles;
   std::optional<Reference> reference;
-  /// One symbol table for every expression of the file (DESIGN.md §9).
+  /// One symbol table for every expression of the file (docs/architecture.md, "What we measured
+  /// about GiNaC").
   std::shared_ptr<expr::SymbolTable> symbols;
 
   /// The entries a_ij the file derives when it declares a subset with

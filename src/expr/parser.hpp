@@ -1,9 +1,9 @@
 #pragma once
 // Our own recursive-descent parser, straight to GiNaC expressions. GiNaC's
 // parser crashes on `sin()`, overflows the stack on deep nesting, reports
-// column 0 and accepts every GiNaC function (DESIGN.md §9).
+// column 0 and accepts every GiNaC function (docs/architecture.md, "What we measured about GiNaC").
 //
-// Grammar (DESIGN.md §7):
+// Grammar (docs/architecture.md, "The command-line contract"):
 //   expr    := term (('+' | '-') term)*
 //   term    := unary (('*' | '/') unary)*
 //   unary   := ('+' | '-') unary | power

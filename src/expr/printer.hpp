@@ -1,6 +1,6 @@
 #pragma once
 // Deterministic printing. GiNaC orders terms by hash values that change from
-// run to run (DESIGN.md §8), so every expression we print goes through this
+// run to run (docs/architecture.md, "Reports"), so every expression we print goes through this
 // printer, whose order depends only on structure, names and declaration order.
 
 #include <string>

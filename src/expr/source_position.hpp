@@ -28,7 +28,7 @@ class SourceError : public std::runtime_error {
 };
 
 /// Formats "NAME:LINE:COL: error: MESSAGE", the one error line format of the
-/// command-line contract (DESIGN.md §7).
+/// command-line contract (docs/architecture.md, "The command-line contract").
 std::string format_error(const std::string& source_name, const SourceError& error);
 
 }  // namespace dc::expr

@@ -1,6 +1,7 @@
 #pragma once
 // One table of GiNaC symbols per derivation or command. GiNaC compares symbols
-// by identity, so two tables would make `x - x` nonzero (DESIGN.md §9).
+// by identity, so two tables would make `x - x` nonzero (docs/architecture.md, "What we measured
+// about GiNaC").
 
 #include <cstddef>
 #include <map>

@@ -1,6 +1,6 @@
 #pragma once
 // SVG drawings of figures on the unit sphere: the paper's lost Figs. 1-11,
-// redrawn from the construction (DESIGN.md §8).
+// redrawn from the construction (docs/architecture.md, "Reports").
 
 #include <map>
 #include <string>

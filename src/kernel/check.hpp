@@ -1,6 +1,6 @@
 #pragma once
 // The kernel: check(Derivation) -> CheckedDerivation. The only maker of
-// claim, step and derivation verdicts (DESIGN.md §3).
+// claim, step and derivation verdicts (docs/architecture.md, "Layers").
 
 #include <chrono>
 #include <cstddef>
@@ -20,7 +20,7 @@ struct CheckOptions {
   /// Work budget for each identity the kernel decides, and for the construction.
   std::uint64_t work_units = trig::Budget::default_units;
   /// Work budget for all proofs of one derivation file together; once it is
-  /// spent, every claim left is UNPROVED with the reason (DESIGN.md §3).
+  /// spent, every claim left is UNPROVED with the reason (docs/architecture.md, "Layers").
   std::uint64_t total_work_units = trig::WorkPool::default_units;
   /// Wall-clock limit for one derivation file, off when not set (verdicts
   /// under it depend on the machine).

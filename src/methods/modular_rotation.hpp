@@ -1,9 +1,8 @@
 #pragma once
 // R*R^T = I and det R = 1 for long rotation chains by exact evaluation in
-// Z/pZ at random points of the unit circle (DESIGN.md §4). No GiNaC
-// expression is built: n rotations cost O(n) modular multiplications, so a
-// chain of 10^5 rotations takes about a second where the symbolic matrix
-// would never fit in memory.
+// Z/pZ at random points of the unit circle (docs/architecture.md, "The kernel's mathematics"). No
+// GiNaC expression is built: n rotations cost O(n) modular multiplications, so a chain of 10^5
+// rotations takes about a second where the symbolic matrix would never fit in memory.
 //
 // This is a randomized identity test, not a proof: a nonzero value is an
 // exact refutation, zero at every point makes the identity hold with high

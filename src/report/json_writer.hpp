@@ -1,5 +1,6 @@
 #pragma once
-// The JSON format of `derivcheck verify` (a contract, DESIGN.md §7):
+// The JSON format of `derivcheck verify` (a contract, docs/architecture.md, "The command-line
+// contract"):
 //   {"derivations": [{"file", "title", "method", "verdict", "setup": [CLAIM],
 //     "steps": [{"id", "equation", "target", "verdict", "result",
 //                "position": {"line", "column"}, "claims": [CLAIM]}]}],

@@ -12,7 +12,7 @@ add_library(dc_trig STATIC
   written_domain.cpp
   decide.cpp
   verdict.cpp
-  # The modular check shares no code with the files above (DESIGN.md §4).
+  # The modular check shares no code with the files above (docs/architecture.md, "The kernel's mathematics").
   modular_field.cpp
   modular_compiler.cpp
   modular_evaluator.cpp

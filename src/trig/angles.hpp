@@ -1,6 +1,6 @@
 #pragma once
 // Angle arguments and the variable layout of a normal form: which base angles
-// and free variables a set of expressions uses (DESIGN.md §4, step 1).
+// and free variables a set of expressions uses (docs/architecture.md, "The kernel's mathematics").
 
 #include <cstddef>
 #include <string>

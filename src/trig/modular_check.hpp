@@ -1,8 +1,8 @@
 #pragma once
-// Independent cross-check of an identity by evaluation in Z/pZ (DESIGN.md §4).
-// With t = tan(u/2): cos u = (1 - t^2)/(1 + t^2), sin u = 2t/(1 + t^2), at
-// random t. This path shares no code with the normal form, and reads the
-// tree of what was written (expr/syntax.hpp), never GiNaC's evaluated form.
+// Independent cross-check of an identity by evaluation in Z/pZ (docs/architecture.md, "The kernel's
+// mathematics"). With t = tan(u/2): cos u = (1 - t^2)/(1 + t^2), sin u = 2t/(1 + t^2), at random t.
+// This path shares no code with the normal form, and reads the tree of what was written
+// (expr/syntax.hpp), never GiNaC's evaluated form.
 
 #include <cstddef>
 #include <cstdint>

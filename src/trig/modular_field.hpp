@@ -1,8 +1,8 @@
 #pragma once
-// Arithmetic in Z/pZ for the independent modular check (DESIGN.md §4): the
-// field, a deterministic random source, square roots of rational radicands
-// as a consistent ring homomorphism, and formal Gaussian numbers a + b*i
-// (i^2 = -1) that carry e^{i*theta}. Shares no code with the normal form.
+// Arithmetic in Z/pZ for the independent modular check (docs/architecture.md, "The kernel's
+// mathematics"): the field, a deterministic random source, square roots of rational radicands as a
+// consistent ring homomorphism, and formal Gaussian numbers a + b*i (i^2 = -1) that carry
+// e^{i*theta}. Shares no code with the normal form.
 //
 // Every prime used here is p = 3 (mod 4), so -1 is not a square: 1 + t^2 never
 // vanishes, and a + b*i is zero only when a = b = 0 (Z/pZ[i] is the field of

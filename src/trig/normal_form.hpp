@@ -1,6 +1,6 @@
 #pragma once
-// The trig normal form (DESIGN.md §4): a decision procedure for identities
-// between rational functions in sin and cos of rational-linear angles.
+// The trig normal form (docs/architecture.md, "The kernel's mathematics"): a decision procedure for
+// identities between rational functions in sin and cos of rational-linear angles.
 
 #include <string>
 #include <vector>

@@ -5,7 +5,7 @@
 namespace dc::trig {
 
 /// Thrown for an expression outside the fragment the kernel decides
-/// (DESIGN.md §4): sqrt of a non-constant, an angle that is not
+/// (docs/architecture.md, "The kernel's mathematics"): sqrt of a non-constant, an angle that is not
 /// rational-linear, a constant angle that is not a multiple of pi/12, a
 /// symbolic exponent, a complex number. Callers make it UNPROVED with the
 /// message as the reason.
