@@ -49,6 +49,7 @@ endif()
 
 # Layers, lowest first. Each is one library; a layer links only layers below it,
 # so the link graph enforces the direction of DESIGN.md §3.
+add_subdirectory(src/io)          # untrusted: file descriptors, reading and writing files
 add_subdirectory(src/expr)        # trusted: parser, printer, limits
 add_subdirectory(src/diag)        # untrusted: the Diagnostic type of positioned problems
 add_subdirectory(src/trig)        # trusted: normal form, modular check, verdicts

@@ -13,7 +13,7 @@ add_library(dc_cli STATIC
   identify_command.cpp)
 target_link_libraries(dc_cli
   PUBLIC dc_methods dc_report dc_derivation
-  PRIVATE dc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE dc_io dc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The version SARIF reports as the tool's.
 target_compile_definitions(dc_cli PRIVATE DERIVCHECK_VERSION="${PROJECT_VERSION}")

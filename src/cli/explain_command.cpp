@@ -1,8 +1,6 @@
 // `derivcheck explain FILE STEP [--svg FILE]`: one step of a spherical
 // derivation walked through as a teacher would, with what the kernel found.
 
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -11,13 +9,12 @@
 #include "cli/exit_codes.hpp"
 #include "cli/limit_options.hpp"
 #include "derivation/loader.hpp"
+#include "io/directory.hpp"
 #include "kernel/check.hpp"
 #include "report/explain.hpp"
 
 namespace dc::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct ExplainOptions {
   std::string file;
@@ -26,26 +23,15 @@ struct ExplainOptions {
   LimitOptions limits;
 };
 
-// Writes to a temporary file beside `path`, then renames it into place.
-bool write_atomically(const std::string& path, const std::string& content, std::ostream& err) {
-  const fs::path target(path);
-  const fs::path temporary = target.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    if (!out) {
-      err << path << ": error: cannot write the file\n";
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    err << path << ": error: " << ec.message() << '\n';
-    fs::remove(temporary, ec);
+// The figure replaces the file whole or not at all (io::replace_file).
+bool write_figure(const std::string& path, const std::string& content, std::ostream& err) {
+  try {
+    io::replace_file(path, content);
+    return true;
+  } catch (const io::Error& e) {
+    err << path << ": error: cannot write the file: " << e.reason() << '\n';
     return false;
   }
-  return true;
 }
 
 int run_explain(const ExplainOptions& o, Streams streams) {
@@ -77,7 +63,7 @@ int run_explain(const ExplainOptions& o, Streams streams) {
   streams.out << report::explain_step(checked, *index, o.file);
   if (!o.svg.empty()) {
     try {
-      if (!write_atomically(o.svg, report::step_figure_svg(checked, *index), streams.err))
+      if (!write_figure(o.svg, report::step_figure_svg(checked, *index), streams.err))
         return exit_bad_input;
     } catch (const std::invalid_argument& e) {
       streams.err << "derivcheck explain: error: " << e.what() << '\n';

@@ -9,7 +9,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "report/directory_fd.hpp"
+#include "io/directory.hpp"
 
 namespace dc::cli {
 namespace {
@@ -35,7 +35,7 @@ bool on_path(const std::string& program) {
 // stdin, stdout and stderr on /dev/null. No shell: each argument reaches the
 // program as it is, whatever quotes or `$(...)` a path has. Returns the exit
 // status, or -1 when the program could not be started or was killed.
-int run_quietly(std::vector<std::string> argv, const report::Fd& directory) {
+int run_quietly(std::vector<std::string> argv, const io::FileDescriptor& directory) {
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
@@ -67,21 +67,20 @@ class ScratchDirectory {
  public:
   ScratchDirectory()
       : parent_path_(fs::temp_directory_path().string()),
-        parent_(report::open_directory(parent_path_)),
-        fd_(report::make_unique_directory_at(parent_.get(), "derivcheck-pdf-", name_,
-                                             parent_path_)) {}
+        parent_(io::open_directory(parent_path_)),
+        fd_(io::make_unique_directory_at(parent_.get(), "derivcheck-pdf-", name_, parent_path_)) {}
   ScratchDirectory(const ScratchDirectory&) = delete;
   ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-  ~ScratchDirectory() { report::remove_tree_at(parent_.get(), name_); }
+  ~ScratchDirectory() { io::remove_tree_at(parent_.get(), name_); }
 
-  [[nodiscard]] const report::Fd& fd() const { return fd_; }
+  [[nodiscard]] const io::FileDescriptor& fd() const { return fd_; }
   [[nodiscard]] std::string path() const { return parent_path_ + "/" + name_; }
 
  private:
   std::string parent_path_;
-  report::Fd parent_;
+  io::FileDescriptor parent_;
   std::string name_;
-  report::Fd fd_;
+  io::FileDescriptor fd_;
 };
 
 }  // namespace
@@ -100,17 +99,17 @@ Pdf build_pdf(const report::ReportFiles& files, const std::string& out) {
     const ScratchDirectory scratch;
     const auto tex = files.find("derivation.tex");
     if (tex == files.end()) return {std::nullopt, failed};
-    report::write_new_file_at(scratch.fd().get(), "derivation.tex", tex->second,
-                              scratch.path() + "/derivation.tex");
+    io::write_new_file_at(scratch.fd().get(), "derivation.tex", tex->second,
+                          scratch.path() + "/derivation.tex");
     const std::string figures_shown = scratch.path() + "/figures";
-    const report::Fd figures =
-        report::make_subdirectory_at(scratch.fd().get(), "figures", figures_shown);
+    const io::FileDescriptor figures =
+        io::make_subdirectory_at(scratch.fd().get(), "figures", figures_shown);
     for (const auto& [relative, content] : files) {
       const std::string prefix = "figures/";
       if (relative.rfind(prefix, 0) != 0 || !relative.ends_with(".svg")) continue;
       const std::string name = relative.substr(prefix.size());
       if (name.find('/') != std::string::npos) continue;
-      report::write_new_file_at(figures.get(), name, content, figures_shown + "/" + name);
+      io::write_new_file_at(figures.get(), name, content, figures_shown + "/" + name);
       const std::string pdf = prefix + name.substr(0, name.size() - 4) + ".pdf";
       // A figure that does not convert is a box with its name in the PDF.
       run_quietly({"rsvg-convert", "-f", "pdf", "-o", pdf, relative}, scratch.fd());
@@ -118,13 +117,13 @@ Pdf build_pdf(const report::ReportFiles& files, const std::string& out) {
     const int rc = run_quietly({"latexmk", "-pdf", "-interaction=nonstopmode", "derivation.tex"},
                                scratch.fd());
     if (rc != 0 ||
-        report::entry_kind_at(scratch.fd().get(), "derivation.pdf",
-                              scratch.path() + "/derivation.pdf") != report::EntryKind::regular) {
+        io::entry_kind_at(scratch.fd().get(), "derivation.pdf",
+                          scratch.path() + "/derivation.pdf") != io::EntryKind::regular) {
       return {std::nullopt, failed};
     }
-    return {report::read_file_at(scratch.fd().get(), "derivation.pdf",
-                                 scratch.path() + "/derivation.pdf"),
-            "wrote " + (fs::path(out) / "derivation.pdf").string() + "\n"};
+    return {
+        io::read_file_at(scratch.fd().get(), "derivation.pdf", scratch.path() + "/derivation.pdf"),
+        "wrote " + (fs::path(out) / "derivation.pdf").string() + "\n"};
   } catch (const std::exception& e) {
     return {std::nullopt, std::string("note: no PDF was built (") + e.what() + ")\n"};
   }

@@ -19,8 +19,7 @@ add_library(dc_report STATIC
   markdown_writer.cpp
   latex_writer.cpp
   report_files.cpp
-  directory_fd.cpp
   explain.cpp)
 target_link_libraries(dc_report
   PUBLIC dc_kernel dc_figures
-  PRIVATE dc_warnings nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+  PRIVATE dc_io dc_warnings nlohmann_json::nlohmann_json tinyxml2::tinyxml2)

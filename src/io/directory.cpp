@@ -1,43 +1,34 @@
-#include "report/directory_fd.hpp"
+#include "io/directory.hpp"
 
 #include <cerrno>
-#include <cstring>
 #include <dirent.h>
 #include <fcntl.h>
+#include <limits>
 #include <random>
-#include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <utility>
 
-namespace dc::report {
+#include "io/regular_file.hpp"
+
+namespace dc::io {
 namespace {
 
-[[noreturn]] void fail(const std::string& shown, int error) {
-  throw std::runtime_error(shown + ": " + std::strerror(error));
-}
+[[noreturn]] void fail(const std::string& shown, int error) { throw Error(shown, error); }
 
 constexpr int directory_flags = O_DIRECTORY | O_NOFOLLOW | O_RDONLY | O_CLOEXEC;
 
+// Twelve letters from the kernel's generator: not guessable from the pid or time.
+std::string random_suffix() {
+  static constexpr char letters[] =
+      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  std::random_device random;
+  std::string suffix;
+  for (int i = 0; i < 12; ++i) suffix += letters[random() % (sizeof letters - 1)];
+  return suffix;
+}
+
 }  // namespace
-
-Fd& Fd::operator=(Fd&& other) noexcept {
-  if (this != &other) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = other.release();
-  }
-  return *this;
-}
-
-Fd::~Fd() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
-int Fd::release() noexcept {
-  const int fd = fd_;
-  fd_ = -1;
-  return fd;
-}
 
 EntryKind entry_kind_at(int dir, const std::string& name, const std::string& shown) {
   struct stat st {};
@@ -51,33 +42,29 @@ EntryKind entry_kind_at(int dir, const std::string& name, const std::string& sho
   return EntryKind::other;
 }
 
-Fd open_directory(const std::string& path) {
-  Fd fd(::open(path.c_str(), O_DIRECTORY | O_RDONLY | O_CLOEXEC));
+FileDescriptor open_directory(const std::string& path) {
+  FileDescriptor fd(::open(path.c_str(), O_DIRECTORY | O_RDONLY | O_CLOEXEC));
   if (!fd.valid()) fail(path, errno);
   return fd;
 }
 
 OpenedDirectory open_subdirectory_at(int parent, const std::string& name) {
-  OpenedDirectory opened{Fd(::openat(parent, name.c_str(), directory_flags)), 0};
+  OpenedDirectory opened{FileDescriptor(::openat(parent, name.c_str(), directory_flags)), 0};
   if (!opened.fd.valid()) opened.error = errno;
   return opened;
 }
 
-Fd make_subdirectory_at(int parent, const std::string& name, const std::string& shown) {
+FileDescriptor make_subdirectory_at(int parent, const std::string& name, const std::string& shown) {
   if (::mkdirat(parent, name.c_str(), 0755) != 0 && errno != EEXIST) fail(shown, errno);
   OpenedDirectory opened = open_subdirectory_at(parent, name);
   if (!opened.fd.valid()) fail(shown, opened.error);
   return std::move(opened.fd);
 }
 
-Fd make_unique_directory_at(int parent, const std::string& prefix, std::string& name,
-                            const std::string& shown) {
-  static constexpr char letters[] =
-      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
-  std::random_device random;  // the kernel's generator: not guessable from the pid or time
+FileDescriptor make_unique_directory_at(int parent, const std::string& prefix, std::string& name,
+                                        const std::string& shown) {
   for (int attempt = 0; attempt < 100; ++attempt) {
-    name = prefix;
-    for (int i = 0; i < 12; ++i) name += letters[random() % (sizeof letters - 1)];
+    name = prefix + random_suffix();
     if (::mkdirat(parent, name.c_str(), 0700) == 0) {
       OpenedDirectory opened = open_subdirectory_at(parent, name);
       if (!opened.fd.valid()) {
@@ -93,7 +80,8 @@ Fd make_unique_directory_at(int parent, const std::string& prefix, std::string& 
 
 void write_new_file_at(int dir, const std::string& name, const std::string& content,
                        const std::string& shown) {
-  Fd fd(::openat(dir, name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644));
+  FileDescriptor fd(
+      ::openat(dir, name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644));
   if (!fd.valid()) fail(shown, errno);
   const char* data = content.data();
   std::size_t left = content.size();
@@ -112,23 +100,12 @@ void write_new_file_at(int dir, const std::string& name, const std::string& cont
 }
 
 std::string read_file_at(int dir, const std::string& name, const std::string& shown) {
-  Fd fd(::openat(dir, name.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));
+  FileDescriptor fd(::openat(dir, name.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));
   if (!fd.valid()) fail(shown, errno);
   struct stat st {};
   if (::fstat(fd.get(), &st) != 0) fail(shown, errno);
   if (!S_ISREG(st.st_mode)) fail(shown, EINVAL);
-  std::string content;
-  char buffer[65536];
-  for (;;) {
-    const ssize_t n = ::read(fd.get(), buffer, sizeof buffer);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail(shown, errno);
-    }
-    if (n == 0) break;
-    content.append(buffer, static_cast<std::size_t>(n));
-  }
-  return content;
+  return read_to_end(fd, shown, std::numeric_limits<std::size_t>::max());
 }
 
 void rename_at(int from_dir, const std::string& from, int to_dir, const std::string& to,
@@ -183,4 +160,23 @@ void remove_tree_at(int parent, const std::string& name) noexcept {
   }
 }
 
-}  // namespace dc::report
+void replace_file(const std::string& path, const std::string& content) {
+  const std::size_t slash = path.rfind('/');
+  const std::string directory =
+      slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  if (name.empty()) fail(path, EISDIR);
+  const FileDescriptor dir(::open(directory.c_str(), O_DIRECTORY | O_RDONLY | O_CLOEXEC));
+  if (!dir.valid()) fail(path, errno);
+  // Hidden, so that a listing or a glob of the directory passes it over.
+  const std::string temporary = "." + name + "." + random_suffix() + ".tmp";
+  try {
+    write_new_file_at(dir.get(), temporary, content, path);
+    rename_at(dir.get(), temporary, dir.get(), name, path);
+  } catch (const Error&) {
+    ::unlinkat(dir.get(), temporary.c_str(), 0);
+    throw;
+  }
+}
+
+}  // namespace dc::io
