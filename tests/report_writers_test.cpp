@@ -16,8 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "derivation/loader.hpp"
+#include "diag/diagnostic.hpp"
 #include "kernel/check.hpp"
-#include "report/error_line.hpp"
 #include "report/github_writer.hpp"
 #include "report/json_writer.hpp"
 #include "report/junit_writer.hpp"
@@ -78,7 +78,7 @@ VerificationReport verify(const std::vector<std::string>& paths) {
       auto model = std::make_shared<const derivation::Derivation>(derivation::load_file(p));
       r.files.push_back({p, kernel::check(model)});
     } catch (const derivation::LoadError& e) {
-      r.load_failures.push_back({p, e.lines()});
+      r.load_failures.push_back({p, e.diagnostics()});
     }
   }
   std::vector<const kernel::CheckedDerivation*> checked;
@@ -331,7 +331,9 @@ TEST(JunitWriter, EscapesMarkupAndReplacesControlCharacters) {
   const std::string path = write_wrong_file(dir, "a&b<\"c'>.toml", nullptr,
                                             R"("Wrong & <bad> \"title\" 'q' \u0001 end")");
   const VerificationReport r = verify({path});
-  ASSERT_EQ(r.files.size(), 1u) << (r.load_failures.empty() ? "" : r.load_failures[0].lines[0]);
+  ASSERT_EQ(r.files.size(), 1u) << (r.load_failures.empty()
+                                        ? ""
+                                        : diag::text_line(r.load_failures[0].diagnostics[0]));
   const std::string xml = junit_of(r);
   EXPECT_EQ(xml.find('\x01'), std::string::npos);
   tinyxml2::XMLDocument doc;
@@ -366,7 +368,7 @@ TEST(JunitWriter, LoadErrorsAreErrorCases) {
   const auto* error = suites[1]->FirstChildElement("testcase")->FirstChildElement("error");
   ASSERT_NE(error, nullptr);
   EXPECT_EQ(attribute(error, "type"), "bad-input");
-  EXPECT_EQ(attribute(error, "message"), r.load_failures[0].lines[0]);
+  EXPECT_EQ(attribute(error, "message"), diag::text_line(r.load_failures[0].diagnostics[0]));
 }
 
 // ---- SARIF ----------------------------------------------------------------
@@ -420,17 +422,17 @@ TEST(SarifWriter, LoadErrorsAreBadInputResultsAtTheirPosition) {
   write_text(bad, "format = 1\ntitle = \"unterminated\n");
   const VerificationReport r = verify({bad});
   ASSERT_EQ(r.load_failures.size(), 1u);
-  const auto e = report::parse_error_line(r.load_failures[0].lines[0]);
-  ASSERT_TRUE(e.has_value()) << r.load_failures[0].lines[0];
-  EXPECT_EQ(e->file, bad);
+  const diag::Diagnostic& e = r.load_failures[0].diagnostics.at(0);
+  EXPECT_EQ(e.file, bad);
   const auto results = nlohmann::json::parse(sarif_of(r))["runs"][0].at("results");
-  ASSERT_EQ(results.size(), r.load_failures[0].lines.size());
+  ASSERT_EQ(results.size(), r.load_failures[0].diagnostics.size());
   EXPECT_EQ(results[0].at("ruleId"), "bad-input");
   EXPECT_EQ(results[0].at("ruleIndex"), 2);
-  EXPECT_EQ(results[0].at("message").at("text"), e->message);
+  EXPECT_EQ(results[0].at("level"), "error");
+  EXPECT_EQ(results[0].at("message").at("text"), e.message);
   const auto& region = results[0]["locations"][0]["physicalLocation"]["region"];
-  EXPECT_EQ(region.at("startLine"), e->line);
-  EXPECT_EQ(region.at("startColumn"), e->column);
+  EXPECT_EQ(region.at("startLine"), e.position.line);
+  EXPECT_EQ(region.at("startColumn"), e.position.column);
   EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"], bad);
 }
 
@@ -451,7 +453,8 @@ TEST(GithubWriter, EscapesDataAndProperties) {
 
 TEST(GithubWriter, LoadErrorLineWithColonsCommasPercentAndNewline) {
   VerificationReport r;
-  r.load_failures.push_back({"dir/a,b:c.toml", {"dir/a,b:c.toml:2:3: error: 50% off: a, b\nnext"}});
+  r.load_failures.push_back(
+      {"dir/a,b:c.toml", {diag::error("dir/a,b:c.toml", {2, 3}, "50% off: a, b\nnext")}});
   const auto lines = lines_of(github_of(r));
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0],
@@ -565,7 +568,7 @@ TEST(ReportWriters, EmptyVerificationIsUnprovedNotProved) {
 
 TEST(ReportWriters, OverallVerdictCountsLoadFailures) {
   VerificationReport r;
-  r.load_failures.push_back({"x.toml", {"x.toml:1:1: error: cannot read"}});
+  r.load_failures.push_back({"x.toml", {diag::error("x.toml", {1, 1}, "cannot read")}});
   EXPECT_EQ(report::overall_verdict(r).verdict(), kernel::Verdict::unproved);
   EXPECT_EQ(report::summary_line(r),
             "summary: 0 derivations, 0 steps, 0 claims: 0 proved, 0 refuted, 0 unproved; 1 file "
@@ -575,16 +578,89 @@ TEST(ReportWriters, OverallVerdictCountsLoadFailures) {
 
 // ---- helpers ----------------------------------------------------------------
 
-TEST(ErrorLine, SplitsAtThePositionBeforeError) {
-  const auto e =
-      report::parse_error_line("dir/a:b.toml:12:5: error: expected ':', got 1:2: error: x");
-  ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->file, "dir/a:b.toml");
-  EXPECT_EQ(e->line, 12u);
-  EXPECT_EQ(e->column, 5u);
-  EXPECT_EQ(e->message, "expected ':', got 1:2: error: x");
-  EXPECT_FALSE(report::parse_error_line("no position: error: x").has_value());
-  EXPECT_FALSE(report::parse_error_line("a.toml:x:5: error: y").has_value());
+// A message that quotes an error line of its own, and a path that holds one
+// too: each writer takes the place from the diagnostic's fields, so neither
+// is mistaken for the position (parsing "FILE:L:C: error: " back took the
+// path's "1:2" for it).
+VerificationReport quoting_report() {
+  VerificationReport r;
+  r.load_failures.push_back(
+      {"dir/x:1:2: error: y.toml",
+       {diag::error("dir/x:1:2: error: y.toml", {12, 5}, "expected ':', got 1:2: error: x")}});
+  return r;
+}
+
+TEST(ReportWriters, LoadErrorQuotingAnErrorLineKeepsItsPlace) {
+  const VerificationReport r = quoting_report();
+  const std::string line = "dir/x:1:2: error: y.toml:12:5: error: expected ':', got 1:2: error: x";
+
+  const auto results = nlohmann::json::parse(sarif_of(r))["runs"][0].at("results");
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].at("message").at("text"), "expected ':', got 1:2: error: x");
+  const auto& location = results[0]["locations"][0]["physicalLocation"];
+  EXPECT_EQ(location["artifactLocation"].at("uri"), "dir/x%3A1%3A2%3A%20error%3A%20y.toml");
+  EXPECT_EQ(location["region"].at("startLine"), 12);
+  EXPECT_EQ(location["region"].at("startColumn"), 5);
+  EXPECT_FALSE(results[0].contains("relatedLocations"));
+
+  EXPECT_EQ(lines_of(github_of(r)).at(0),
+            "::error file=dir/x%3A1%3A2%3A error%3A y.toml,line=12,col=5,title=bad "
+            "input::expected ':', got 1:2: error: x");
+
+  EXPECT_EQ(nlohmann::json::parse(json_of(r)).at("errors"), nlohmann::json::array({line}));
+
+  const std::string xml = junit_of(r);
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(xml.c_str(), xml.size()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();
+  const auto* suite = doc.RootElement()->FirstChildElement("testsuite");
+  EXPECT_EQ(attribute(suite, "name"), "dir/x:1:2: error: y.toml");
+  const auto* error = suite->FirstChildElement("testcase")->FirstChildElement("error");
+  EXPECT_EQ(attribute(error, "message"), line);
+  EXPECT_EQ(std::string(error->GetText()), line + "\n");
+}
+
+// Notes go with their diagnostic in every format, each at its own place; a
+// warning keeps its severity where the format has one.
+TEST(ReportWriters, LoadErrorNotesAndSeverities) {
+  VerificationReport r;
+  diag::Diagnostic d = diag::error("a.toml", {3, 7}, "unknown rule 'sine'");
+  d.notes.push_back({expr::SourcePosition{1, 2}, "rules are listed here"});
+  d.notes.push_back({std::nullopt, "did you mean 'sine-rule'?"});
+  diag::Diagnostic w = diag::error("a.toml", {4, 1}, "a step without claims");
+  w.severity = diag::Severity::warning;
+  r.load_failures.push_back({"a.toml", {d, w}});
+
+  const std::vector<std::string> expected_lines{
+      "a.toml:3:7: error: unknown rule 'sine'", "a.toml:1:2: note: rules are listed here",
+      "a.toml:3:7: note: did you mean 'sine-rule'?", "a.toml:4:1: warning: a step without claims"};
+  EXPECT_EQ(nlohmann::json::parse(json_of(r)).at("errors"), nlohmann::json(expected_lines));
+
+  const auto results = nlohmann::json::parse(sarif_of(r))["runs"][0].at("results");
+  ASSERT_EQ(results.size(), 2u);
+  const auto& related = results[0].at("relatedLocations");
+  ASSERT_EQ(related.size(), 2u);
+  EXPECT_EQ(related[0].at("message").at("text"), "rules are listed here");
+  EXPECT_EQ(related[0]["physicalLocation"]["region"].at("startLine"), 1);
+  EXPECT_EQ(related[0]["physicalLocation"]["region"].at("startColumn"), 2);
+  EXPECT_EQ(related[1]["physicalLocation"]["region"].at("startLine"), 3);
+  EXPECT_EQ(results[1].at("level"), "warning");
+
+  const auto github = lines_of(github_of(r));
+  ASSERT_EQ(github.size(), 5u);
+  EXPECT_EQ(github[1], "::notice file=a.toml,line=1,col=2,title=note::rules are listed here");
+  EXPECT_EQ(github[2], "::notice file=a.toml,line=3,col=7,title=note::did you mean 'sine-rule'?");
+  EXPECT_EQ(github[3], "::warning file=a.toml,line=4,col=1,title=bad input::a step without claims");
+
+  const std::string xml = junit_of(r);
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(xml.c_str(), xml.size()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();
+  const auto* error = doc.RootElement()
+                          ->FirstChildElement("testsuite")
+                          ->FirstChildElement("testcase")
+                          ->FirstChildElement("error");
+  std::string text;
+  for (const auto& l : expected_lines) text += l + "\n";
+  EXPECT_EQ(std::string(error->GetText()), text);
 }
 
 TEST(XmlText, ReplacesWhatXmlCannotHold) {

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <ostream>
+#include <utility>
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
@@ -21,9 +22,10 @@ std::vector<LoadedFile> load_all(const std::vector<std::string>& paths, const Li
   derivation::LoadLimits limits;
   limits.expressions = o.limits;
   limits.max_file_bytes = o.max_file_bytes;
-  const auto failed = [&](const std::string& path, const std::vector<std::string>& lines) {
-    for (const auto& line : lines) err << line << '\n';
-    report.load_failures.push_back({path, lines});
+  const auto failed = [&](const std::string& path, std::vector<diag::Diagnostic> diagnostics) {
+    for (const auto& d : diagnostics)
+      for (const auto& line : diag::text_lines(d)) err << line << '\n';
+    report.load_failures.push_back({path, std::move(diagnostics)});
   };
   std::vector<LoadedFile> models;
   for (const auto& path : paths) {
@@ -31,17 +33,18 @@ std::vector<LoadedFile> load_all(const std::vector<std::string>& paths, const Li
     try {
       files = derivation::derivation_files(path);
     } catch (const derivation::LoadError& e) {
-      failed(path, e.lines());
+      failed(path, e.diagnostics());
       continue;
     }
     // An empty directory would otherwise pass CI with nothing checked.
-    if (files.empty()) failed(path, {path + ":1:1: error: no derivation files (*.toml) here"});
+    if (files.empty())
+      failed(path, {diag::error(path, {1, 1}, "no derivation files (*.toml) here")});
     for (const auto& file : files) {
       try {
         models.push_back({file, std::make_shared<const derivation::Derivation>(
                                     derivation::load_file(file, limits))});
       } catch (const derivation::LoadError& e) {
-        failed(file, e.lines());
+        failed(file, e.diagnostics());
       }
     }
   }

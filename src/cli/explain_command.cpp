@@ -9,6 +9,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/limit_options.hpp"
 #include "derivation/loader.hpp"
+#include "diag/diagnostic.hpp"
 #include "io/directory.hpp"
 #include "kernel/check.hpp"
 #include "report/explain.hpp"
@@ -42,12 +43,15 @@ int run_explain(const ExplainOptions& o, Streams streams) {
   try {
     model = std::make_shared<const derivation::Derivation>(derivation::load_file(o.file, limits));
   } catch (const derivation::LoadError& e) {
-    for (const auto& line : e.lines()) streams.err << line << '\n';
+    for (const auto& d : e.diagnostics())
+      for (const auto& line : diag::text_lines(d)) streams.err << line << '\n';
     return exit_bad_input;
   }
   if (model->method != derivation::Method::spherical) {
-    streams.err << o.file << ":1:1: error: explain walks through spherical steps; this file's "
-                << "method is " << derivation::to_string(model->method) << '\n';
+    const std::string message =
+        std::string("explain walks through spherical steps; this file's method is ") +
+        derivation::to_string(model->method);
+    streams.err << diag::text_line(diag::error(o.file, {1, 1}, message)) << '\n';
     return exit_usage;
   }
   const kernel::CheckedDerivation checked = kernel::check(model, check_options(o.limits));

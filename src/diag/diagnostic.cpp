@@ -1,5 +1,7 @@
 #include "diag/diagnostic.hpp"
 
+#include <utility>
+
 namespace dc::diag {
 namespace {
 
@@ -8,6 +10,18 @@ std::string located(const std::string& file, expr::SourcePosition position) {
 }
 
 }  // namespace
+
+Diagnostic error(std::string file, expr::SourcePosition position, std::string message) {
+  Diagnostic diagnostic;
+  diagnostic.file = std::move(file);
+  diagnostic.position = position;
+  diagnostic.message = std::move(message);
+  return diagnostic;
+}
+
+Diagnostic error(std::string file, const expr::SourceError& source_error) {
+  return diag::error(std::move(file), source_error.position(), source_error.what());
+}
 
 const char* severity_name(Severity severity) {
   switch (severity) {

@@ -29,6 +29,14 @@ struct Diagnostic {
   friend bool operator==(const Diagnostic&, const Diagnostic&) = default;
 };
 
+/// An error at `position` of `file`, without notes.
+[[nodiscard]] Diagnostic error(std::string file, expr::SourcePosition position,
+                               std::string message);
+
+/// The error of a source text called `file` (an expression the user typed,
+/// "<lhs>") where `source_error` puts it, with its message.
+[[nodiscard]] Diagnostic error(std::string file, const expr::SourceError& source_error);
+
 /// "error", "warning" or "note".
 [[nodiscard]] const char* severity_name(Severity severity);
 

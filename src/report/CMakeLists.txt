@@ -4,7 +4,6 @@ find_package(tinyxml2 REQUIRED)
 
 add_library(dc_report STATIC
   claim_text.cpp
-  error_line.cpp
   verification_report.cpp
   xml_text.cpp
   text_writer.cpp
@@ -21,5 +20,5 @@ add_library(dc_report STATIC
   report_files.cpp
   explain.cpp)
 target_link_libraries(dc_report
-  PUBLIC dc_kernel dc_figures
+  PUBLIC dc_kernel dc_figures dc_diag
   PRIVATE dc_io dc_warnings nlohmann_json::nlohmann_json tinyxml2::tinyxml2)

@@ -3,7 +3,6 @@
 #include <ostream>
 
 #include "report/claim_text.hpp"
-#include "report/error_line.hpp"
 
 namespace dc::report {
 namespace {
@@ -34,10 +33,39 @@ std::string escaped(const std::string& text, bool property) {
   return out;
 }
 
+void command(std::ostream& out, const char* name, const std::string& file, std::size_t line,
+             std::size_t column, const std::string& title, const std::string& message) {
+  out << "::" << name << " file=" << escape_github_property(file) << ",line=" << line
+      << ",col=" << column << ",title=" << escape_github_property(title)
+      << "::" << escape_github_data(message) << '\n';
+}
+
 void error_command(std::ostream& out, const std::string& file, std::size_t line, std::size_t column,
                    const std::string& title, const std::string& message) {
-  out << "::error file=" << escape_github_property(file) << ",line=" << line << ",col=" << column
-      << ",title=" << escape_github_property(title) << "::" << escape_github_data(message) << '\n';
+  command(out, "error", file, line, column, title, message);
+}
+
+// GitHub's commands for the three severities.
+const char* command_name(diag::Severity severity) {
+  switch (severity) {
+    case diag::Severity::error:
+      return "error";
+    case diag::Severity::warning:
+      return "warning";
+    case diag::Severity::note:
+      return "notice";
+  }
+  return "error";
+}
+
+// A diagnostic where it points, then each note as a notice at its own place.
+void diagnostic_commands(std::ostream& out, const diag::Diagnostic& d) {
+  command(out, command_name(d.severity), d.file, d.position.line, d.position.column, "bad input",
+          d.message);
+  for (const auto& note : d.notes) {
+    const expr::SourcePosition at = note.position.value_or(d.position);
+    command(out, "notice", d.file, at.line, at.column, "note", note.message);
+  }
 }
 
 // The message of a claim's annotation: its statement and reason, then the
@@ -81,13 +109,8 @@ void write_github(std::ostream& out, const VerificationReport& report) {
                     message);
     }
   }
-  for (const auto& line : load_error_lines(report)) {
-    if (const auto e = parse_error_line(line)) {
-      error_command(out, e->file, e->line, e->column, "bad input", e->message);
-    } else {
-      out << "::error title=bad input::" << escape_github_data(line) << '\n';
-    }
-  }
+  for (const auto& f : report.load_failures)
+    for (const auto& d : f.diagnostics) diagnostic_commands(out, d);
   // Not a command: the escaping of data would not apply, and it must not
   // start with "::".
   out << summary_line(report) << '\n';

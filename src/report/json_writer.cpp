@@ -99,6 +99,15 @@ Json comparison_json(const kernel::Comparison& c) {
   return j;
 }
 
+// Every load failure's diagnostics as the text lines of the command line.
+Json errors_json(const VerificationReport& report) {
+  Json lines = Json::array();
+  for (const auto& f : report.load_failures)
+    for (const auto& d : f.diagnostics)
+      for (const auto& line : diag::text_lines(d)) lines.push_back(line);
+  return lines;
+}
+
 }  // namespace
 
 void write_json(std::ostream& out, const VerificationReport& report) {
@@ -108,7 +117,7 @@ void write_json(std::ostream& out, const VerificationReport& report) {
   for (const auto& c : report.comparisons) comparisons.push_back(comparison_json(c));
   const Json document{{"derivations", derivations},
                       {"comparisons", comparisons},
-                      {"errors", load_error_lines(report)},
+                      {"errors", errors_json(report)},
                       {"verdict", trig::to_string(overall_verdict(report).verdict())}};
   // Invalid UTF-8 (never expected: the loader reads UTF-8) becomes U+FFFD
   // rather than an exception.

@@ -111,9 +111,11 @@ void load_failure_suite(XMLPrinter& xml, const LoadFailure& f) {
   attribute(xml, "name", "load");
   xml.OpenElement("error");
   attribute(xml, "type", "bad-input");
-  attribute(xml, "message", f.lines.empty() ? std::string("bad input") : f.lines.front());
+  attribute(xml, "message",
+            f.diagnostics.empty() ? std::string("bad input") : diag::text_line(f.diagnostics[0]));
   std::string text;
-  for (const auto& line : f.lines) text += line + "\n";
+  for (const auto& d : f.diagnostics)
+    for (const auto& line : diag::text_lines(d)) text += line + "\n";
   xml.PushText(xml_safe(text).c_str());
   xml.CloseElement();
   xml.CloseElement();

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "report/claim_text.hpp"
-#include "report/error_line.hpp"
 
 namespace dc::report {
 namespace {
@@ -50,12 +49,34 @@ Json location_json(const std::string& file, std::size_t line, std::size_t column
                 {"region", {{"startLine", line}, {"startColumn", column}}}}}};
 }
 
-Json result_json(const std::string& rule, const std::string& text, Json locations) {
+Json result_json(const std::string& rule, const std::string& text, Json locations,
+                 const char* level = "error") {
   return Json{{"ruleId", rule},
               {"ruleIndex", rule_index(rule)},
-              {"level", "error"},
+              {"level", level},
               {"message", {{"text", text}}},
               {"locations", std::move(locations)}};
+}
+
+// A bad-input result at the diagnostic's place; its notes, each at its own
+// place, are the result's related locations. SARIF's levels are our
+// severities' names.
+Json diagnostic_json(const diag::Diagnostic& d) {
+  Json result =
+      result_json("bad-input", d.message,
+                  Json::array({location_json(d.file, d.position.line, d.position.column)}),
+                  diag::severity_name(d.severity));
+  if (!d.notes.empty()) {
+    Json related = Json::array();
+    for (const auto& note : d.notes) {
+      const expr::SourcePosition at = note.position.value_or(d.position);
+      Json location = location_json(d.file, at.line, at.column);
+      location["message"] = Json{{"text", note.message}};
+      related.push_back(std::move(location));
+    }
+    result["relatedLocations"] = std::move(related);
+  }
+  return result;
 }
 
 std::string claim_message(const std::string& context, const kernel::ClaimResult& claim) {
@@ -94,12 +115,8 @@ Json results_json(const VerificationReport& report) {
       }
     }
   }
-  for (const auto& line : load_error_lines(report)) {
-    const auto e = parse_error_line(line);
-    Json locations = Json::array();
-    if (e) locations.push_back(location_json(e->file, e->line, e->column));
-    results.push_back(result_json("bad-input", e ? e->message : line, std::move(locations)));
-  }
+  for (const auto& f : report.load_failures)
+    for (const auto& d : f.diagnostics) results.push_back(diagnostic_json(d));
   return results;
 }
 

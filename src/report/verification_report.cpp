@@ -61,11 +61,4 @@ std::string summary_line(const VerificationReport& report) {
   return line;
 }
 
-std::vector<std::string> load_error_lines(const VerificationReport& report) {
-  std::vector<std::string> lines;
-  for (const auto& f : report.load_failures)
-    lines.insert(lines.end(), f.lines.begin(), f.lines.end());
-  return lines;
-}
-
 }  // namespace dc::report

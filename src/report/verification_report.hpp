@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "diag/diagnostic.hpp"
 #include "kernel/results.hpp"
 
 namespace dc::report {
@@ -18,10 +19,11 @@ struct CheckedFile {
   kernel::CheckedDerivation derivation;
 };
 
-/// One file (or directory) that could not be loaded: bad input.
+/// One file (or directory) that could not be loaded: bad input. Each writer
+/// words its diagnostics itself, from their fields.
 struct LoadFailure {
   std::string path;
-  std::vector<std::string> lines;  ///< each "file:line:col: error: message"
+  std::vector<diag::Diagnostic> diagnostics;  ///< in file order
 };
 
 struct VerificationReport {
@@ -52,8 +54,5 @@ struct Tally {
 /// "summary: 3 derivations, 30 steps, 95 claims: 95 proved, 0 refuted, 0
 /// unproved", plus "; 1 file not loaded" when one was not.
 [[nodiscard]] std::string summary_line(const VerificationReport& report);
-
-/// Every load error line of the report, in order.
-[[nodiscard]] std::vector<std::string> load_error_lines(const VerificationReport& report);
 
 }  // namespace dc::report
