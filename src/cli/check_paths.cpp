@@ -6,6 +6,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "report/text_writer.hpp"
 
 namespace dc::cli {
 namespace {
@@ -23,8 +24,7 @@ std::vector<LoadedFile> load_all(const std::vector<std::string>& paths, const Li
   limits.expressions = o.limits;
   limits.max_file_bytes = o.max_file_bytes;
   const auto failed = [&](const std::string& path, std::vector<diag::Diagnostic> diagnostics) {
-    for (const auto& d : diagnostics)
-      for (const auto& line : diag::text_lines(d)) err << line << '\n';
+    report::write_diagnostics(err, diagnostics);
     report.load_failures.push_back({path, std::move(diagnostics)});
   };
   std::vector<LoadedFile> models;

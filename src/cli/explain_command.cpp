@@ -13,6 +13,7 @@
 #include "io/directory.hpp"
 #include "kernel/check.hpp"
 #include "report/explain.hpp"
+#include "report/text_writer.hpp"
 
 namespace dc::cli {
 namespace {
@@ -43,15 +44,14 @@ int run_explain(const ExplainOptions& o, Streams streams) {
   try {
     model = std::make_shared<const derivation::Derivation>(derivation::load_file(o.file, limits));
   } catch (const derivation::LoadError& e) {
-    for (const auto& d : e.diagnostics())
-      for (const auto& line : diag::text_lines(d)) streams.err << line << '\n';
+    report::write_diagnostics(streams.err, e.diagnostics());
     return exit_bad_input;
   }
   if (model->method != derivation::Method::spherical) {
     const std::string message =
         std::string("explain walks through spherical steps; this file's method is ") +
         derivation::to_string(model->method);
-    streams.err << diag::text_line(diag::error(o.file, {1, 1}, message)) << '\n';
+    report::write_diagnostics(streams.err, {diag::error(o.file, {1, 1}, message)});
     return exit_usage;
   }
   const kernel::CheckedDerivation checked = kernel::check(model, check_options(o.limits));

@@ -104,6 +104,11 @@ void write_comparisons(std::ostream& out, const VerificationReport& report,
 
 }  // namespace
 
+void write_diagnostics(std::ostream& out, const std::vector<diag::Diagnostic>& diagnostics) {
+  for (const auto& d : diagnostics)
+    for (const auto& line : diag::text_lines(d)) out << line << '\n';
+}
+
 void write_text(std::ostream& out, const VerificationReport& report, const TextOptions& options) {
   for (const auto& f : report.files) write_derivation(out, f, options);
   write_comparisons(out, report, options);

@@ -4,7 +4,9 @@
 // methods, and a summary line.
 
 #include <iosfwd>
+#include <vector>
 
+#include "diag/diagnostic.hpp"
 #include "report/verification_report.hpp"
 
 namespace dc::report {
@@ -19,5 +21,9 @@ struct TextOptions {
 /// prints them on stderr.
 void write_text(std::ostream& out, const VerificationReport& report,
                 const TextOptions& options = {});
+
+/// Writes each diagnostic as its text lines ("FILE:LINE:COL: error: ...", then
+/// its notes): how the commands print bad input on stderr.
+void write_diagnostics(std::ostream& out, const std::vector<diag::Diagnostic>& diagnostics);
 
 }  // namespace dc::report
