@@ -16,8 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "derivation/loader.hpp"
+#include "diag/diagnostic.hpp"
 #include "kernel/check.hpp"
-#include "report/error_line.hpp"
 #include "report/github_writer.hpp"
 #include "report/json_writer.hpp"
 #include "report/junit_writer.hpp"
@@ -78,7 +78,7 @@ VerificationReport verify(const std::vector<std::string>& paths) {
       auto model = std::make_shared<const derivation::Derivation>(derivation::load_file(p));
       r.files.push_back({p, kernel::check(model)});
     } catch (const derivation::LoadError& e) {
-      r.load_failures.push_back({p, e.lines()});
+      r.load_failures.push_back({p, e.diagnostics()});
     }
   }
   std::vector<const kernel::CheckedDerivation*> checked;
@@ -336,7 +336,9 @@ TEST(JunitWriter, EscapesMarkupAndReplacesControlCharacters) {
   const std::string path = write_wrong_file(dir, "a&b<\"c'>.toml", nullptr,
                                             R"("Wrong & <bad> \"title\" 'q' \u0001 end")");
   const VerificationReport r = verify({path});
-  ASSERT_EQ(r.files.size(), 1u) << (r.load_failures.empty() ? "" : r.load_failures[0].lines[0]);
+  ASSERT_EQ(r.files.size(), 1u) << (r.load_failures.empty()
+                                        ? ""
+                                        : diag::text_line(r.load_failures[0].diagnostics[0]));
   const std::string xml = junit_of(r);
   EXPECT_EQ(xml.find('\x01'), std::string::npos);
   tinyxml2::XMLDocument doc;
@@ -371,7 +373,7 @@ TEST(JunitWriter, LoadErrorsAreErrorCases) {
   const auto* error = suites[1]->FirstChildElement("testcase")->FirstChildElement("error");
   ASSERT_NE(error, nullptr);
   EXPECT_EQ(attribute(error, "type"), "bad-input");
-  EXPECT_EQ(attribute(error, "message"), r.load_failures[0].lines[0]);
+  EXPECT_EQ(attribute(error, "message"), diag::text_line(r.load_failures[0].diagnostics[0]));
 }
 
 // ---- SARIF ----------------------------------------------------------------
@@ -425,17 +427,17 @@ TEST(SarifWriter, LoadErrorsAreBadInputResultsAtTheirPosition) {
   write_text(bad, "format = 1\ntitle = \"unterminated\n");
   const VerificationReport r = verify({bad});
   ASSERT_EQ(r.load_failures.size(), 1u);
-  const auto e = report::parse_error_line(r.load_failures[0].lines[0]);
-  ASSERT_TRUE(e.has_value()) << r.load_failures[0].lines[0];
-  EXPECT_EQ(e->file, bad);
+  const diag::Diagnostic& e = r.load_failures[0].diagnostics.at(0);
+  EXPECT_EQ(e.file, bad);
   const auto results = nlohmann::json::parse(sarif_of(r))["runs"][0].at("results");
-  ASSERT_EQ(results.size(), r.load_failures[0].lines.size());
+  ASSERT_EQ(results.size(), r.load_failures[0].diagnostics.size());
   EXPECT_EQ(results[0].at("ruleId"), "bad-input");
   EXPECT_EQ(results[0].at("ruleIndex"), 2);
-  EXPECT_EQ(results[0].at("message").at("text"), e->message);
+  EXPECT_EQ(results[0].at("level"), "error");
+  EXPECT_EQ(results[0].at("message").at("text"), e.message);
   const auto& region = results[0]["locations"][0]["physicalLocation"]["region"];
-  EXPECT_EQ(region.at("startLine"), e->line);
-  EXPECT_EQ(region.at("startColumn"), e->column);
+  EXPECT_EQ(region.at("startLine"), e.position.line);
+  EXPECT_EQ(region.at("startColumn"), e.position.column);
   EXPECT_EQ(results[0]["locations"][0]["physicalLocation"]["artifactLocation"]["uri"], bad);
 }
 
@@ -452,16 +454,6 @@ TEST(SarifWriter, PathsBecomeUriReferences) {
 TEST(GithubWriter, EscapesDataAndProperties) {
   EXPECT_EQ(report::escape_github_data("50% a:b, c\nd\re"), "50%25 a:b, c%0Ad%0De");
   EXPECT_EQ(report::escape_github_property("50% a:b, c\nd\re"), "50%25 a%3Ab%2C c%0Ad%0De");
-}
-
-TEST(GithubWriter, LoadErrorLineWithColonsCommasPercentAndNewline) {
-  VerificationReport r;
-  r.load_failures.push_back({"dir/a,b:c.toml", {"dir/a,b:c.toml:2:3: error: 50% off: a, b\nnext"}});
-  const auto lines = lines_of(github_of(r));
-  ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[0],
-            "::error file=dir/a%2Cb%3Ac.toml,line=2,col=3,title=bad input::50%25 off: a, b%0Anext");
-  EXPECT_EQ(lines[1].rfind("summary: 0 derivations", 0), 0u);
 }
 
 TEST(GithubWriter, OneCommandPerFailingClaimThenThePlainSummary) {
@@ -570,7 +562,7 @@ TEST(ReportWriters, EmptyVerificationIsUnprovedNotProved) {
 
 TEST(ReportWriters, OverallVerdictCountsLoadFailures) {
   VerificationReport r;
-  r.load_failures.push_back({"x.toml", {"x.toml:1:1: error: cannot read"}});
+  r.load_failures.push_back({"x.toml", {diag::error("x.toml", {1, 1}, "cannot read")}});
   EXPECT_EQ(report::overall_verdict(r).verdict(), kernel::Verdict::unproved);
   EXPECT_EQ(report::summary_line(r),
             "summary: 0 derivations, 0 steps, 0 claims: 0 proved, 0 refuted, 0 unproved; 1 file "
@@ -579,18 +571,6 @@ TEST(ReportWriters, OverallVerdictCountsLoadFailures) {
 }
 
 // ---- helpers ----------------------------------------------------------------
-
-TEST(ErrorLine, SplitsAtThePositionBeforeError) {
-  const auto e =
-      report::parse_error_line("dir/a:b.toml:12:5: error: expected ':', got 1:2: error: x");
-  ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->file, "dir/a:b.toml");
-  EXPECT_EQ(e->line, 12u);
-  EXPECT_EQ(e->column, 5u);
-  EXPECT_EQ(e->message, "expected ':', got 1:2: error: x");
-  EXPECT_FALSE(report::parse_error_line("no position: error: x").has_value());
-  EXPECT_FALSE(report::parse_error_line("a.toml:x:5: error: y").has_value());
-}
 
 TEST(XmlText, ReplacesWhatXmlCannotHold) {
   EXPECT_EQ(report::xml_safe("a\tb\nc\rd ω°"), "a\tb\nc\rd ω°");
