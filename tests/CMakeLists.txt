@@ -31,6 +31,14 @@ function(dc_test_settings target)
   target_link_libraries(${target} PRIVATE dc_test_support nlohmann_json::nlohmann_json
                         tinyxml2::tinyxml2 GTest::gtest GTest::gmock GTest::gtest_main dc_warnings)
   target_compile_definitions(${target} PRIVATE ${test_paths})
+  # GCC 12 warns wrongly about std::string's operator+ once it is inlined
+  # from a precompiled header (-Warray-bounds, -Wstringop-overflow and
+  # -Wrestrict on the memcpy into the small-string buffer, GCC bug 105651);
+  # the tests build strings that way everywhere. The code under test keeps
+  # these warnings.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+  endif()
 endfunction()
 
 # GoogleTest's and GiNaC's headers are about half of each test's compile

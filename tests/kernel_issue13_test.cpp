@@ -310,7 +310,7 @@ TEST(KernelIssue13Corpus, VerifyOfADirectorySaysWhichFileLacksWhat) {
   (void)dir.file("missing.toml", test::read_text(test::must_fail_file("missing-entry")));
   const test::RunResult r = test::run_derivcheck({"verify", dir.path()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("missing.toml:7:10: REFUTED: the file derives each of the 9 entries of the "
+  EXPECT_NE(r.out.find("missing.toml:10:10: REFUTED: the file derives each of the 9 entries of the "
                        "matrix: a22 is not derived"),
             std::string::npos)
       << r.out;

@@ -9,9 +9,11 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/limit_options.hpp"
+#include "diag/diagnostic.hpp"
 #include "expr/parser.hpp"
 #include "expr/printer.hpp"
 #include "report/counterexample_json.hpp"
+#include "report/text_writer.hpp"
 #include "trig/decide.hpp"
 
 namespace dc::cli {
@@ -112,13 +114,13 @@ int run_prove(const ProveOptions& o, Streams streams) {
   try {
     lhs = expr::parse_written(o.lhs, symbols, o.limits.limits);
   } catch (const expr::SourceError& e) {
-    streams.err << expr::format_error("<lhs>", e) << '\n';
+    report::write_diagnostics(streams.err, {diag::error("<lhs>", e)});
     return exit_bad_input;
   }
   try {
     rhs = expr::parse_written(o.rhs, symbols, o.limits.limits);
   } catch (const expr::SourceError& e) {
-    streams.err << expr::format_error("<rhs>", e) << '\n';
+    report::write_diagnostics(streams.err, {diag::error("<rhs>", e)});
     return exit_bad_input;
   }
   trig::DecideOptions options;

@@ -21,7 +21,7 @@ add_library(dc_derivation STATIC
   spherical_reader.cpp
   substitution_reader.cpp)
 target_link_libraries(dc_derivation PUBLIC dc_derivation_model dc_diag
-                      PRIVATE dc_warnings tomlplusplus::tomlplusplus)
+                      PRIVATE dc_io dc_warnings tomlplusplus::tomlplusplus)
 # The public header is loader.hpp; the loader's shared declarations live in
 # internal/derivation/, on this target's include path only (same spelling,
 # "derivation/schema_reader.hpp"), and refuse to compile without its

@@ -1,18 +1,12 @@
 #include "derivation/matrix_table.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cerrno>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <fcntl.h>
 #include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -21,6 +15,7 @@
 #include "diag/diagnostic.hpp"
 #include "expr/parser.hpp"
 #include "expr/source_position.hpp"
+#include "io/regular_file.hpp"
 
 namespace dc::derivation {
 namespace {
@@ -57,58 +52,18 @@ class ErrorList {
   std::vector<diag::Diagnostic> errors_;
 };
 
-// Reading the file: a regular file only (opening a FIFO would block), within
-// the size limit. (To be replaced by the shared io library.)
-
-class FileDescriptor {
- public:
-  explicit FileDescriptor(int fd) : fd_(fd) {}
-  FileDescriptor(const FileDescriptor&) = delete;
-  FileDescriptor& operator=(const FileDescriptor&) = delete;
-  ~FileDescriptor() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  [[nodiscard]] int get() const { return fd_; }
-
- private:
-  int fd_;
-};
-
+// The file's bytes: a regular file only (opening a FIFO would block), within
+// the size limit; io's reasons worded for a table.
 std::string read_file(const std::string& path, std::size_t max_bytes) {
-  const auto failed = [&](const std::string& what) {
-    fail(path, {1, 1}, what + ": " + std::strerror(errno));
-  };
-  const auto check = [&](const struct stat& info) {
-    if (!S_ISREG(info.st_mode)) {
-      fail(path, {1, 1},
-           S_ISDIR(info.st_mode) ? "this is a directory, not a JSON file"
-                                 : "this is not a regular file; the table is read from a regular "
-                                   "file only");
-    }
-    if (static_cast<std::uintmax_t>(info.st_size) > max_bytes) {
-      fail(path, {1, 1},
-           "the file is " + std::to_string(info.st_size) + " bytes, over the limit of " +
-               std::to_string(max_bytes) + " bytes");
-    }
-  };
-  struct stat info {};
-  if (::stat(path.c_str(), &info) != 0) failed("cannot read the file");
-  check(info);
-  const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
-  if (fd.get() < 0) failed("cannot open the file");
-  if (::fstat(fd.get(), &info) != 0) failed("cannot read the file");
-  check(info);
-  std::string text;
-  std::array<char, 1 << 16> buffer{};
-  for (;;) {
-    const ssize_t count = ::read(fd.get(), buffer.data(), buffer.size());
-    if (count < 0 && errno == EINTR) continue;
-    if (count < 0) failed("cannot read the file");
-    if (count == 0) break;
-    text.append(buffer.data(), static_cast<std::size_t>(count));
-    if (text.size() > max_bytes) fail(path, {1, 1}, "the file grew over the size limit");
+  try {
+    return io::read_regular_file(path, max_bytes);
+  } catch (const io::ReadError& e) {
+    if (e.reason() != io::ReadError::Reason::not_regular) fail(path, {1, 1}, e.message());
+    fail(path, {1, 1},
+         e.file_type() == io::FileType::directory
+             ? "this is a directory, not a JSON file"
+             : "this is not a regular file; the table is read from a regular file only");
   }
-  return text;
 }
 
 // ----------------------------------------------------------------------------
