@@ -185,5 +185,20 @@ TEST(CheckOrthogonalModular, ALargerDegreeLowersTheExponentByItsLog) {
   EXPECT_EQ(result.claims[1].probability_exponent, result.prime_bits - 1 - 43);
 }
 
+// Regression: 4n and 6n overflowed for n = 2^62 and claimed the strongest
+// exponent from a wrapped-around degree bound of 0. An overflowing bound is
+// no bound: the exponent is 0, whatever the points say.
+TEST(CheckOrthogonalModular, AnOverflowingDegreeBoundClaimsNothing) {
+  ModularOptions options;
+  options.points = 1;
+  const ModularOrthogonality result =
+      check_orthogonal_modular(identity_function(std::uint64_t{1} << 62), options);
+  ASSERT_TRUE(result.all_hold());
+  EXPECT_EQ(result.claims[0].degree_bound, UINT64_MAX);
+  EXPECT_EQ(result.claims[1].degree_bound, UINT64_MAX);
+  EXPECT_EQ(result.claims[0].probability_exponent, 0u);
+  EXPECT_EQ(result.claims[1].probability_exponent, 0u);
+}
+
 }  // namespace
 }  // namespace dc::methods

@@ -1,6 +1,7 @@
 #include "methods/modular_rotation.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -42,7 +43,13 @@ unsigned ceil_log2(std::uint64_t d) {
   return b;
 }
 
+// k * n, or UINT64_MAX (no bound known) where that overflows.
+std::uint64_t saturated_product(std::uint64_t k, std::uint64_t n) {
+  return n > UINT64_MAX / k ? UINT64_MAX : k * n;
+}
+
 unsigned probability_exponent(std::size_t prime_bits, std::uint64_t degree, int points) {
+  if (degree == UINT64_MAX) return 0;  // the degree bound overflowed: no claim
   // Per point a nonzero difference of degree d vanishes with probability at
   // most d/p < d/2^(bits-1); the points are independent.
   const std::int64_t per_point =
@@ -142,8 +149,10 @@ ModularOrthogonality check_orthogonal_modular(const ModularMatrixFunction& matri
   // leaves a polynomial of degree 2e in t: R*R^T - I has trig degree 2n,
   // det(R) - 1 has 3n.
   const std::uint64_t n = std::max<std::uint64_t>(matrix.entry_degree, 1);
-  ModularClaim gram{"R*R^T = I", ModularOutcome::holds_at_all_points, 0, 4 * n, 0, {}};
-  ModularClaim det{"det(R) = 1", ModularOutcome::holds_at_all_points, 0, 6 * n, 0, {}};
+  ModularClaim gram{"R*R^T = I", ModularOutcome::holds_at_all_points, 0, saturated_product(4, n), 0,
+                    {}};
+  ModularClaim det{
+      "det(R) = 1", ModularOutcome::holds_at_all_points, 0, saturated_product(6, n), 0, {}};
 
   std::vector<cl_MI> ts(matrix.angle_count, field.zero());
   for (int point = 1; point <= options.points; ++point) {
