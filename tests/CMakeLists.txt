@@ -51,6 +51,18 @@ foreach(source IN LISTS test_sources)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 
+# White-box tests of the kernel's modules: these programs include the
+# kernel's internal headers (src/kernel/internal), which nothing above the
+# kernel may (see the internal-header tests below).
+foreach(name IN ITEMS kernel_completeness_test kernel_corrections_test kernel_model_shape_test
+                      kernel_reference_test kernel_instance_rewrites_test
+                      kernel_result_maker_test kernel_decide_claim_test)
+  if(TARGET ${name})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/kernel/internal)
+    target_compile_definitions(${name} PRIVATE DC_KERNEL_INTERNAL)
+  endif()
+endforeach()
+
 # Every C++ source is as clang-format writes it (.clang-format).
 add_test(NAME SourcesAreClangFormatted COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
 

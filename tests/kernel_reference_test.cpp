@@ -1,0 +1,98 @@
+// The reference matrix (src/kernel/reference.cpp): computed by the methods
+// layer from the declared convention, UNPROVED with the reason when it cannot
+// be, and each a_ij decided against it.
+
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "derivation/loader.hpp"
+#include "kernel/reference.hpp"
+#include "support/test_support.hpp"
+#include "trig/internal_error.hpp"
+
+namespace dc::kernel::detail {
+namespace {
+
+using ::testing::HasSubstr;
+
+derivation::Derivation products() {
+  return derivation::load_file(test::source_path("derivations/harris-1962-matrix-product.toml"));
+}
+
+TEST(KernelReference, TheDeclaredConventionGivesTheMatrixAndNoSetupClaim) {
+  const derivation::Derivation d = products();
+  trig::WorkPool pool;
+  const Context context(d, {}, pool);
+  std::vector<ClaimResult> setup;
+  const ReferenceMatrix r = reference_matrix(context, setup);
+  EXPECT_TRUE(setup.empty());
+  ASSERT_TRUE(r.matrix);
+  EXPECT_EQ(r.description, "xyz intrinsic, passive, in omega, phi, kappa");
+  EXPECT_EQ(r.missing, "");
+  const GiNaC::ex phi = *d.symbols->find("phi");
+  // a31 of the omega-phi-kappa matrix is sin(phi), by the decider.
+  EXPECT_TRUE(context.decide((*r.matrix)[2][0], GiNaC::sin(phi)).proved()) << (*r.matrix)[2][0];
+
+  const ClaimResult right =
+      reference_claim(context, r, "a31", 2, 0, GiNaC::sin(phi), derivation::SourcePosition{7, 2});
+  EXPECT_EQ(right.what(), "result = a31 of the matrix product");
+  EXPECT_EQ(right.kind(), ClaimKind::matrix);
+  EXPECT_EQ(right.verdict(), Verdict::proved);
+  EXPECT_EQ(right.position(), (derivation::SourcePosition{7, 2}));
+  EXPECT_THAT(right.message(),
+              HasSubstr("the product of elementary rotations (xyz intrinsic, passive, in omega, "
+                        "phi, kappa) gives sin(phi)"));
+
+  const ClaimResult wrong = reference_claim(context, r, "a31", 2, 0, GiNaC::cos(phi), {});
+  EXPECT_EQ(wrong.verdict(), Verdict::refuted);
+  EXPECT_TRUE(wrong.counterexample());
+}
+
+TEST(KernelReference, NoConventionMeansNoMatrixAndAnUnprovedClaim) {
+  derivation::Derivation d = products();
+  d.reference.reset();
+  trig::WorkPool pool;
+  const Context context(d, {}, pool);
+  std::vector<ClaimResult> setup;
+  const ReferenceMatrix r = reference_matrix(context, setup);
+  EXPECT_FALSE(r.matrix);
+  EXPECT_TRUE(setup.empty());
+  EXPECT_EQ(r.missing, "the derivation declares no reference convention");
+  const ClaimResult c = reference_claim(context, r, "a11", 0, 0, GiNaC::ex(1), {});
+  EXPECT_EQ(c.verdict(), Verdict::unproved);
+  EXPECT_EQ(c.message(), r.missing);
+}
+
+TEST(KernelReference, AMatrixOverBudgetIsAnUnprovedSetupClaimWithTheReason) {
+  const derivation::Derivation d = products();
+  trig::WorkPool pool;
+  CheckOptions tiny;
+  tiny.work_units = 1;
+  const Context context(d, tiny, pool);
+  std::vector<ClaimResult> setup;
+  const ReferenceMatrix r = reference_matrix(context, setup);
+  EXPECT_FALSE(r.matrix);
+  ASSERT_EQ(setup.size(), 1u);
+  EXPECT_EQ(setup[0].what(), "reference matrix");
+  EXPECT_EQ(setup[0].kind(), ClaimKind::setup);
+  EXPECT_EQ(setup[0].verdict(), Verdict::unproved);
+  EXPECT_EQ(setup[0].position(), d.reference->position);
+  EXPECT_THAT(r.missing, HasSubstr("the reference matrix (xyz intrinsic, passive, in omega, phi, "
+                                   "kappa) could not be computed: "));
+  EXPECT_EQ(setup[0].message(), r.missing);
+}
+
+TEST(KernelReference, AnUndeclaredAngleIsAnInternalError) {
+  derivation::Derivation d = products();
+  d.reference->angles[0].text = "psi";
+  trig::WorkPool pool;
+  const Context context(d, {}, pool);
+  std::vector<ClaimResult> setup;
+  EXPECT_THROW((void)reference_matrix(context, setup), trig::InternalError);
+}
+
+}  // namespace
+}  // namespace dc::kernel::detail
