@@ -1,0 +1,114 @@
+// The one maker of results (src/kernel/result_maker.cpp): verdicts combined
+// by trig::combine, a failing check tied to the first failure it builds on,
+// and a consequence never carrying a fix of its own.
+
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "kernel/result_maker.hpp"
+
+namespace dc::kernel::detail {
+namespace {
+
+ClaimResult make(const std::string& what, ClaimKind kind, Verdict verdict,
+                 const std::string& message = "m") {
+  return ResultMaker::claim(what, kind, {3, 4}, verdict, message);
+}
+
+TEST(KernelResultMaker, AClaimKeepsWhatItIsGiven) {
+  trig::Counterexample point;
+  point.left_value = "1";
+  const ClaimResult c = ResultMaker::claim("side ab = 90deg", ClaimKind::side, {3, 4},
+                                           Verdict::refuted, "why", point, "phi");
+  EXPECT_EQ(c.what(), "side ab = 90deg");
+  EXPECT_EQ(c.kind(), ClaimKind::side);
+  EXPECT_EQ(c.position(), (derivation::SourcePosition{3, 4}));
+  EXPECT_EQ(c.verdict(), Verdict::refuted);
+  EXPECT_EQ(c.message(), "why");
+  ASSERT_TRUE(c.counterexample());
+  EXPECT_EQ(c.counterexample()->left_value, "1");
+  EXPECT_EQ(c.suggestion(), "phi");
+  EXPECT_FALSE(c.consequence_of());
+  EXPECT_EQ(c.model_claim(), nullptr);
+}
+
+TEST(KernelResultMaker, CombiningTakesTheWorseVerdictAndItsReason) {
+  ClaimResult c = make("side", ClaimKind::side, Verdict::proved, "cosine right");
+  ResultMaker::combine(c, make("", ClaimKind::side, Verdict::proved, "range right"));
+  EXPECT_EQ(c.verdict(), Verdict::proved);
+  EXPECT_EQ(c.message(), "cosine right; range right");
+  ResultMaker::combine(c, make("", ClaimKind::side, Verdict::unproved, "range unknown"));
+  EXPECT_EQ(c.verdict(), Verdict::unproved);
+  EXPECT_EQ(c.message(), "range unknown");  // the failure replaces a proof's reason
+  ResultMaker::combine(c, make("", ClaimKind::side, Verdict::refuted, "range wrong"));
+  EXPECT_EQ(c.verdict(), Verdict::refuted);
+  EXPECT_EQ(c.message(), "range unknown; range wrong");
+}
+
+TEST(KernelResultMaker, AConsequenceLosesItsSuggestion) {
+  ClaimResult c = make("instance", ClaimKind::instance, Verdict::refuted);
+  ResultMaker::set_suggestion(c, "cos(phi)");
+  ResultMaker::set_consequence(c, "side ab = phi");
+  EXPECT_EQ(c.consequence_of(), "side ab = phi");
+  EXPECT_FALSE(c.suggestion());
+}
+
+TEST(KernelResultMaker, AStepTiesEachFailureToTheEarliestFailingStage) {
+  std::vector<ClaimResult> claims;
+  claims.push_back(make("side ab = phi", ClaimKind::side, Verdict::refuted));
+  claims.push_back(make("instance", ClaimKind::instance, Verdict::refuted));
+  claims.push_back(make("simplification", ClaimKind::simplification, Verdict::refuted));
+  claims.push_back(make("geometry", ClaimKind::geometry, Verdict::refuted));
+  claims.push_back(make("pole", ClaimKind::pole, Verdict::proved));
+  const StepResult s = ResultMaker::step("a31", "(3)", "a31", "sin(phi)", {9, 1}, claims);
+  EXPECT_EQ(s.id(), "a31");
+  EXPECT_EQ(s.equation(), "(3)");
+  EXPECT_EQ(s.verdict(), Verdict::refuted);
+  EXPECT_FALSE(s.claims()[0].consequence_of());  // a stated claim is its own cause
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_EQ(s.claims()[i].consequence_of(), "side ab = phi");
+  EXPECT_FALSE(s.claims()[4].consequence_of());
+}
+
+TEST(KernelResultMaker, AFailingSimplificationIsTheCauseWhenTheClaimsHold) {
+  std::vector<ClaimResult> claims;
+  claims.push_back(make("side", ClaimKind::side, Verdict::proved));
+  claims.push_back(make("simplification", ClaimKind::simplification, Verdict::refuted));
+  claims.push_back(make("matrix", ClaimKind::matrix, Verdict::unproved));
+  const StepResult s = ResultMaker::step("s", "", "a11", "", {}, claims);
+  EXPECT_EQ(s.verdict(), Verdict::refuted);
+  EXPECT_FALSE(s.claims()[1].consequence_of());
+  EXPECT_EQ(s.claims()[2].consequence_of(), "simplification");
+}
+
+TEST(KernelResultMaker, NothingCheckedIsNeverProved) {
+  const StepResult empty = ResultMaker::step("s", "", "a11", "", {}, {});
+  EXPECT_EQ(empty.verdict(), Verdict::unproved);
+  const CheckedDerivation d =
+      ResultMaker::derivation(std::make_shared<derivation::Derivation>(), {}, {}, {});
+  EXPECT_EQ(d.verdict(), Verdict::unproved);
+  EXPECT_EQ(d.setup_verdict(), Verdict::unproved);
+  EXPECT_FALSE(ResultMaker::overall({}, {}, 0).proved());
+}
+
+TEST(KernelResultMaker, TheOverallVerdictCountsFilesNotChecked) {
+  std::vector<ClaimResult> setup;
+  setup.push_back(make("construction", ClaimKind::setup, Verdict::proved));
+  std::vector<StepResult> steps;
+  steps.push_back(
+      ResultMaker::step("s", "", "a11", "", {}, {make("c", ClaimKind::side, Verdict::proved)}));
+  const CheckedDerivation d = ResultMaker::derivation(std::make_shared<derivation::Derivation>(),
+                                                      std::move(setup), std::move(steps), {});
+  EXPECT_EQ(d.verdict(), Verdict::proved);
+  EXPECT_EQ(d.setup_verdict(), Verdict::proved);
+  EXPECT_TRUE(ResultMaker::overall({&d}, {}, 0).proved());
+  EXPECT_EQ(ResultMaker::overall({&d}, {}, 1).verdict(), Verdict::unproved);
+  const Comparison refuted = ResultMaker::comparison(
+      "a11", "xyz", {{"spherical", "1"}}, make("a11 agrees", ClaimKind::matrix, Verdict::refuted));
+  EXPECT_EQ(refuted.entry(), "a11");
+  EXPECT_EQ(ResultMaker::overall({&d}, {refuted}, 0).verdict(), Verdict::refuted);
+}
+
+}  // namespace
+}  // namespace dc::kernel::detail
