@@ -1,0 +1,140 @@
+// The rule of a spherical step (src/kernel/spherical_rules.cpp), through
+// kernel::check on one-line mutations of the shipped derivation: a rule's
+// hypothesis true in the construction but not stated is UNPROVED with the
+// claim to add, a missing side or angle fails the instance, and a wrong
+// instance is REFUTED with the instance the rule gives.
+
+#include <memory>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "derivation/loader.hpp"
+#include "kernel/check.hpp"
+#include "support/derivation_mutants.hpp"
+
+namespace dc::kernel {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string spherical = "derivations/tewinkel-1963-spherical.toml";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The shipped file without the claims table whose first key line is `line`.
+std::string without_claim(const std::string& line) {
+  const std::string text = test::read_source(spherical);
+  const std::string table = "[[steps.claims]]\n" + line + "\n";
+  const std::size_t begin = text.find(table);
+  EXPECT_NE(begin, std::string::npos) << line;
+  const std::size_t end = text.find("\n[[", begin + 1);
+  return replaced(text, text.substr(begin, end + 1 - begin), "");
+}
+
+CheckedDerivation check_text(const std::string& text) {
+  return check(
+      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
+}
+
+const StepResult& step(const CheckedDerivation& d, const std::string& id) {
+  for (const auto& s : d.steps())
+    if (s.id() == id) return s;
+  ADD_FAILURE() << "no step " << id;
+  return d.steps().front();
+}
+
+// The claim of `kind` of step `id` whose what() contains `what`.
+const ClaimResult& claim(const CheckedDerivation& d, const std::string& id, ClaimKind kind,
+                         const std::string& what = "") {
+  for (const auto& c : step(d, id).claims())
+    if (c.kind() == kind && c.what().find(what) != std::string::npos) return c;
+  ADD_FAILURE() << "no claim '" << what << "' in step " << id;
+  return step(d, id).claims().front();
+}
+
+TEST(KernelSphericalRules, TheShippedRulesAreProvedWithTheirHypotheses) {
+  const CheckedDerivation d = check_text(test::read_source(spherical));
+  const ClaimResult& right = claim(d, "a11", ClaimKind::hypothesis, "right angle at x*'");
+  EXPECT_EQ(right.verdict(), Verdict::proved);
+  EXPECT_EQ(right.what(), "right angle at x*', opposite the hypotenuse xx*");
+  const ClaimResult& angle = claim(d, "a23", ClaimKind::hypothesis, "the angle used");
+  EXPECT_EQ(angle.verdict(), Verdict::proved);
+  EXPECT_EQ(angle.message(), "the claimed angle yy*'z* is enclosed by the sides y*'y and y*'z*");
+  EXPECT_EQ(claim(d, "a31", ClaimKind::hypothesis, "great circle").verdict(), Verdict::proved);
+  EXPECT_EQ(claim(d, "a31", ClaimKind::hypothesis, "lies between").verdict(), Verdict::proved);
+  for (const auto& id : {"a11", "a23", "a31"})
+    EXPECT_EQ(claim(d, id, ClaimKind::instance).verdict(), Verdict::proved) << id;
+}
+
+TEST(KernelSphericalRules, AnUnstatedRightAngleIsUnprovedWithTheClaimToAdd) {
+  const CheckedDerivation d = check_text(without_claim("right-angle = [\"x\", \"x*'\", \"x*\"]"));
+  const ClaimResult& c = claim(d, "a11", ClaimKind::hypothesis, "right angle at x*'");
+  EXPECT_EQ(c.verdict(), Verdict::unproved);
+  EXPECT_THAT(c.message(), HasSubstr("is the rule's hypothesis but is not stated"));
+  EXPECT_THAT(c.message(), HasSubstr("(the construction proves it)"));
+  EXPECT_EQ(c.suggestion(), "right-angle = [\"x\", \"x*'\", \"x*\"]");
+  EXPECT_EQ(step(d, "a11").verdict(), Verdict::unproved);
+}
+
+TEST(KernelSphericalRules, AMissingLegRefutesTheInstance) {
+  const CheckedDerivation d = check_text(without_claim("arc = [\"x*'\", \"x\"]"));
+  const ClaimResult& c = claim(d, "a11", ClaimKind::instance);
+  EXPECT_EQ(c.verdict(), Verdict::refuted);
+  EXPECT_EQ(c.message(), "the step does not claim the side x*'x the rule needs");
+}
+
+TEST(KernelSphericalRules, AWrongInstanceIsRefutedWithTheRulesInstance) {
+  const CheckedDerivation d =
+      check_text(replaced(test::read_source(spherical), "instance = 'cos(phi)*cos(kappa)'",
+                          "instance = 'cos(phi)*sin(kappa)'"));
+  const ClaimResult& c = claim(d, "a11", ClaimKind::instance);
+  EXPECT_EQ(c.verdict(), Verdict::refuted);
+  EXPECT_THAT(c.message(), HasSubstr(", not the instance written"));
+  EXPECT_TRUE(c.counterexample());
+  EXPECT_EQ(c.suggestion(), "cos(phi)*cos(kappa)");
+}
+
+TEST(KernelSphericalRules, AnInstanceEqualInValueButNotInFormIsUnproved) {
+  const CheckedDerivation d =
+      check_text(replaced(test::read_source(spherical), "instance = 'cos(phi)*cos(kappa)'",
+                          "instance = 'cos(phi)*cos(kappa)*(sin(omega)^2 + cos(omega)^2)'"));
+  const ClaimResult& c = claim(d, "a11", ClaimKind::instance);
+  EXPECT_EQ(c.verdict(), Verdict::unproved);
+  EXPECT_THAT(c.message(),
+              HasSubstr("equal in value to the instance written but not the same formula"));
+  EXPECT_FALSE(c.counterexample());
+}
+
+TEST(KernelSphericalRules, AnUnstatedAngleLeavesTheLawOfCosinesUnproved) {
+  const CheckedDerivation d = check_text(without_claim("angle = [\"y\", \"y*'\", \"z*\"]"));
+  const ClaimResult& h = claim(d, "a23", ClaimKind::hypothesis, "the angle used");
+  EXPECT_EQ(h.verdict(), Verdict::unproved);
+  EXPECT_EQ(h.suggestion(), "angle = [\"y\", \"y*'\", \"z*\"]");
+  const ClaimResult& i = claim(d, "a23", ClaimKind::instance);
+  EXPECT_EQ(i.verdict(), Verdict::unproved);
+  EXPECT_EQ(i.message(), "no angle at y*' is claimed");
+}
+
+TEST(KernelSphericalRules, AnUnstatedGreatCircleAndBetweennessAreUnprovedWithTheClaims) {
+  const CheckedDerivation no_pole =
+      check_text(without_claim("pole = \"y*'\"\nequator = [\"x*\", \"z\", \"z*'\"]"));
+  const ClaimResult& circle = claim(no_pole, "a31", ClaimKind::hypothesis, "great circle");
+  EXPECT_EQ(circle.verdict(), Verdict::unproved);
+  EXPECT_EQ(circle.suggestion(), "pole = \"y*'\", equator = [\"x*\", \"z\", \"z*'\"]");
+
+  const CheckedDerivation no_arc = check_text(without_claim("arc = [\"x*\", \"z\"]"));
+  const ClaimResult& order = claim(no_arc, "a31", ClaimKind::hypothesis, "lies between");
+  EXPECT_EQ(order.verdict(), Verdict::unproved);
+  EXPECT_THAT(order.message(), HasSubstr("is the rule's hypothesis but is not stated"));
+  EXPECT_EQ(order.suggestion(), "arc = [\"x*\", \"z\"], value = '90deg - phi'");
+}
+
+}  // namespace
+}  // namespace dc::kernel
