@@ -57,10 +57,8 @@ endforeach()
 foreach(name IN ITEMS kernel_completeness_test kernel_corrections_test kernel_model_shape_test
                       kernel_reference_test kernel_instance_rewrites_test
                       kernel_result_maker_test kernel_decide_claim_test)
-  if(TARGET ${name})
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/kernel/internal)
-    target_compile_definitions(${name} PRIVATE DC_KERNEL_INTERNAL)
-  endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/kernel/internal)
+  target_compile_definitions(${name} PRIVATE DC_KERNEL_INTERNAL)
 endforeach()
 
 # Every C++ source is as clang-format writes it (.clang-format).

@@ -136,5 +136,28 @@ TEST(KernelSphericalRules, AnUnstatedGreatCircleAndBetweennessAreUnprovedWithThe
   EXPECT_EQ(order.suggestion(), "arc = [\"x*\", \"z\"], value = '90deg - phi'");
 }
 
+TEST(KernelSphericalRules, AnAngleBetweenOtherSidesRefutesTheLawOfCosines) {
+  const CheckedDerivation d =
+      check_text(replaced(test::read_source(spherical), "\nangle = [\"y\", \"y*'\", \"z*\"]",
+                          "\nangle = [\"y\", \"y*'\", \"y*\"]"));
+  const ClaimResult& h = claim(d, "a23", ClaimKind::hypothesis, "the angle used");
+  EXPECT_EQ(h.verdict(), Verdict::refuted);
+  EXPECT_EQ(h.message(),
+            "the law of cosines for yz* needs the angle at y*' between y*'y and y*'z*, not the "
+            "angle yy*'y*");
+  EXPECT_EQ(claim(d, "a23", ClaimKind::instance).verdict(), Verdict::refuted);
+}
+
+TEST(KernelSphericalRules, ARuleOutsideTheCatalogueIsUnproved) {
+  // The loader rejects the name; the kernel does not rely on it.
+  derivation::Derivation model = derivation::load_text(test::read_source(spherical), "m.toml");
+  model.spherical_steps[0].rule.text = "pythagoras";
+  const CheckedDerivation d = check(std::make_shared<derivation::Derivation>(std::move(model)));
+  const ClaimResult& rule = claim(d, "a31", ClaimKind::hypothesis, "rule pythagoras");
+  EXPECT_EQ(rule.verdict(), Verdict::unproved);
+  EXPECT_EQ(rule.message(), "unknown rule");
+  EXPECT_EQ(step(d, "a31").verdict(), Verdict::unproved);
+}
+
 }  // namespace
 }  // namespace dc::kernel
