@@ -21,6 +21,7 @@
 #include "derivation/loader.hpp"
 #include "expr/parser.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/test_support.hpp"
 #include "trig/decide.hpp"
 
@@ -555,7 +556,7 @@ TEST(HardeningLimits, TotalWorkInProcessStopsAtTheFirstProofOverIt) {
   // is PROVED on top of it.
   ASSERT_FALSE(checked.setup().empty());
   EXPECT_EQ(checked.setup().front().verdict(), kernel::Verdict::unproved);
-  EXPECT_THAT(checked.setup().front().message(),
+  EXPECT_THAT(dc::report::claim_message(checked.setup().front()),
               HasSubstr("total work budget of 1 units for this derivation file exceeded"));
   for (const auto& step : checked.steps()) EXPECT_NE(step.verdict(), kernel::Verdict::proved);
 }
@@ -574,7 +575,7 @@ TEST(HardeningLimits, TotalWorkOfTheComparisonIsNamedAsSuch) {
   ASSERT_FALSE(comparisons.empty());
   for (const auto& c : comparisons) {
     EXPECT_EQ(c.claim().verdict(), kernel::Verdict::unproved) << c.entry();
-    EXPECT_THAT(c.claim().message(),
+    EXPECT_THAT(dc::report::claim_message(c.claim()),
                 HasSubstr("total work budget of 1 units for the comparison of the methods"));
   }
 }

@@ -14,6 +14,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/derivation_mutants.hpp"
 #include "support/must_fail_corpus.hpp"
 #include "support/test_support.hpp"
@@ -46,7 +47,8 @@ TEST(KernelCheck, ThePapersSphericalDerivationIsProvedClaimByClaim) {
   for (const auto& s : d.steps()) {
     equations.push_back(s.equation());
     for (const auto& c : s.claims()) {
-      EXPECT_EQ(c.verdict(), Verdict::proved) << s.id() << ": " << c.what() << ": " << c.message();
+      EXPECT_EQ(c.verdict(), Verdict::proved)
+          << s.id() << ": " << c.what() << ": " << dc::report::claim_message(c);
       ++claims;
     }
   }
@@ -164,7 +166,7 @@ TEST(KernelCheck, AnEmptyDomainIsAnUnprovedSetupClaim) {
     if (c.what() != "domain of the angles") continue;
     found = true;
     EXPECT_EQ(c.verdict(), Verdict::unproved);
-    EXPECT_EQ(c.message(), "the domain of phi is empty");
+    EXPECT_EQ(dc::report::claim_message(c), "the domain of phi is empty");
   }
   EXPECT_TRUE(found);
   EXPECT_NE(d.verdict(), Verdict::proved);

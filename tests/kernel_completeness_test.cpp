@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "kernel/completeness.hpp"
+#include "report/claim_message.hpp"
 
 namespace dc::kernel::detail {
 namespace {
@@ -42,7 +43,7 @@ TEST(KernelCompleteness, AllNineEntriesOnceIsProvedAtTheMethod) {
   EXPECT_EQ(c.kind(), ClaimKind::structure);
   EXPECT_EQ(c.position(), d.method_position);
   EXPECT_EQ(c.what(), "the file derives each of the 9 entries of the matrix");
-  EXPECT_EQ(c.message(), "each entry a11 to a33 is derived exactly once");
+  EXPECT_EQ(dc::report::claim_message(c), "each entry a11 to a33 is derived exactly once");
 }
 
 TEST(KernelCompleteness, MissingEntriesAreNamedInOrderAndRefuted) {
@@ -52,7 +53,7 @@ TEST(KernelCompleteness, MissingEntriesAreNamedInOrderAndRefuted) {
     if (e != "a12" && e != "a23" && e != "a33") (void)ledger.record(name("s", 1), name(e, 1));
   const ClaimResult c = ledger.coverage();
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(c.message(),
+  EXPECT_EQ(dc::report::claim_message(c),
             "a12, a23 and a33 are not derived (the file derives 6 of the 9 entries; declare "
             "`derives = [...]` to derive a subset)");
 }
@@ -62,7 +63,7 @@ TEST(KernelCompleteness, OneMissingEntryIsSingular) {
   EntryLedger ledger(d);
   for (const auto& e : all_entries)
     if (e != "a31") (void)ledger.record(name("s", 1), name(e, 1));
-  EXPECT_EQ(ledger.coverage().message(),
+  EXPECT_EQ(dc::report::claim_message(ledger.coverage()),
             "a31 is not derived (the file derives 8 of the 9 entries; declare `derives = [...]` "
             "to derive a subset)");
 }
@@ -78,7 +79,7 @@ TEST(KernelCompleteness, ASecondDerivationIsRefutedAtItsTargetNamingTheFirst) {
   EXPECT_EQ(again->kind(), ClaimKind::structure);
   EXPECT_EQ(again->position(), (derivation::SourcePosition{21, 3}));
   EXPECT_EQ(again->what(), "a22 is derived once");
-  EXPECT_EQ(again->message(),
+  EXPECT_EQ(dc::report::claim_message(*again),
             "a22 is derived twice: first by step 'first' (line 7), again by step 'second'; each "
             "entry is derived exactly once");
   // A duplicate does not count twice, nor hide a missing entry.
@@ -94,7 +95,7 @@ TEST(KernelCompleteness, ADeclaredSubsetIsProvedAtDerivesWhenEachIsDerived) {
   EXPECT_EQ(c.verdict(), Verdict::proved);
   EXPECT_EQ(c.position(), d.derives_position);
   EXPECT_EQ(c.what(), "the file derives each entry it declares in `derives`");
-  EXPECT_EQ(c.message(), "each of the 2 declared entries is derived exactly once");
+  EXPECT_EQ(dc::report::claim_message(c), "each of the 2 declared entries is derived exactly once");
 }
 
 TEST(KernelCompleteness, AnEntryOutsideTheSubsetIsRefutedAndAMissingOneCounted) {
@@ -105,12 +106,12 @@ TEST(KernelCompleteness, AnEntryOutsideTheSubsetIsRefutedAndAMissingOneCounted) 
   EXPECT_TRUE(ledger.last_was_first());
   EXPECT_EQ(extra->verdict(), Verdict::refuted);
   EXPECT_EQ(extra->what(), "a11 is one of the entries the file derives");
-  EXPECT_EQ(extra->message(),
+  EXPECT_EQ(dc::report::claim_message(*extra),
             "a11 is not in the file's `derives` (line 5); add it there or remove the step");
   EXPECT_EQ(extra->position(), (derivation::SourcePosition{10, 3}));
   const ClaimResult c = ledger.coverage();
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(c.message(),
+  EXPECT_EQ(dc::report::claim_message(c),
             "a13 and a31 are not derived (the file derives 0 of the 2 declared entries)");
 }
 

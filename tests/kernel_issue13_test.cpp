@@ -12,6 +12,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/derivation_mutants.hpp"
 #include "support/must_fail_corpus.hpp"
 #include "support/test_support.hpp"
@@ -100,7 +101,7 @@ TEST(KernelCompleteness, RegressionAMatrixWithA22MissingIsRefuted) {
   const ClaimResult& c = coverage(d);
   EXPECT_EQ(c.verdict(), Verdict::refuted);
   EXPECT_EQ(c.kind(), ClaimKind::structure);
-  EXPECT_EQ(c.message(),
+  EXPECT_EQ(dc::report::claim_message(c),
             "a22 is not derived (the file derives 8 of the 9 entries; declare `derives = [...]` "
             "to derive a subset)");
   EXPECT_EQ(c.position(), d.model().method_position);
@@ -116,10 +117,12 @@ TEST(KernelCompleteness, RegressionA31TwiceAndNoA22IsRefuted) {
   ASSERT_NE(twice, nullptr);
   EXPECT_EQ(twice->verdict(), Verdict::refuted);
   EXPECT_EQ(twice->kind(), ClaimKind::structure);
-  EXPECT_NE(twice->message().find("first by step 'a31'"), std::string::npos) << twice->message();
+  EXPECT_NE(dc::report::claim_message(*twice).find("first by step 'a31'"), std::string::npos)
+      << dc::report::claim_message(*twice);
   EXPECT_EQ(twice->position(), step_of(d, "a31-again").claims().front().position());
   EXPECT_EQ(coverage(d).verdict(), Verdict::refuted);
-  EXPECT_EQ(coverage(d).message().rfind("a22 is not derived", 0), 0u) << coverage(d).message();
+  EXPECT_EQ(dc::report::claim_message(coverage(d)).rfind("a22 is not derived", 0), 0u)
+      << dc::report::claim_message(coverage(d));
   // The first derivation of a31 is the one compared with the other methods.
   EXPECT_TRUE(d.matrix()[2][0]);
   EXPECT_FALSE(d.matrix()[1][1]);
@@ -131,7 +134,7 @@ TEST(KernelCompleteness, RegressionASingleEntryIsRefutedUnlessDeclared) {
     text = without_step(text, id);
   const CheckedDerivation single = check_text(text);
   EXPECT_EQ(single.verdict(), Verdict::refuted);
-  EXPECT_EQ(coverage(single).message(),
+  EXPECT_EQ(dc::report::claim_message(coverage(single)),
             "a11, a12, a13, a21, a22, a23, a32 and a33 are not derived (the file derives 1 of the "
             "9 entries; declare `derives = [...]` to derive a subset)");
   // Declared, the one entry is the whole claim of the file.
@@ -151,7 +154,7 @@ TEST(KernelCompleteness, ADeclaredSubsetMustBeDerivedAndNothingElse) {
   const CheckedDerivation d = check_text(replaced(
       text, "method = \"spherical\"\n", "method = \"spherical\"\nderives = [\"a31\", \"a22\"]\n"));
   EXPECT_EQ(d.verdict(), Verdict::refuted);
-  EXPECT_EQ(coverage(d).message(),
+  EXPECT_EQ(dc::report::claim_message(coverage(d)),
             "a22 is not derived (the file derives 1 of the 2 declared entries)");
   EXPECT_EQ(test::failing_steps(d), std::set<std::string>{"a11"});
   const ClaimResult* outside = claim_of(d, "a11", "a11 is one of the entries the file derives");
@@ -169,8 +172,10 @@ TEST(KernelCompleteness, AMatrixProductWithoutAnEntryOfTheRotationMatrixIsRefute
   mutant.erase(begin, (end == std::string::npos ? text.size() : end) - begin);
   const CheckedDerivation d = check_text(mutant);
   EXPECT_EQ(d.verdict(), Verdict::refuted);
-  EXPECT_EQ(coverage(d).message().rfind("a22 is not derived (the file derives 8 of the 9", 0), 0u)
-      << coverage(d).message();
+  EXPECT_EQ(dc::report::claim_message(coverage(d))
+                .rfind("a22 is not derived (the file derives 8 of the 9", 0),
+            0u)
+      << dc::report::claim_message(coverage(d));
 }
 
 // ------------------------------------------------------ stated premises
@@ -186,10 +191,11 @@ TEST(KernelPremises, RegressionRightTriangleWithoutRightAngleIsNotProved) {
   ASSERT_NE(h, nullptr);
   EXPECT_EQ(h->verdict(), Verdict::unproved);
   EXPECT_EQ(h->kind(), ClaimKind::hypothesis);
-  EXPECT_NE(h->message().find("is the rule's hypothesis but is not stated"), std::string::npos)
-      << h->message();
+  EXPECT_NE(dc::report::claim_message(*h).find("is the rule's hypothesis but is not stated"),
+            std::string::npos)
+      << dc::report::claim_message(*h);
   ASSERT_TRUE(h->suggestion());
-  EXPECT_EQ(*h->suggestion(), "right-angle = [\"x\", \"x*'\", \"x*\"]");
+  EXPECT_EQ(dc::report::suggestion_text(*h), "right-angle = [\"x\", \"x*'\", \"x*\"]");
 }
 
 TEST(KernelPremises, LawOfCosinesWithoutItsAngleIsNotProved) {
@@ -202,7 +208,8 @@ TEST(KernelPremises, LawOfCosinesWithoutItsAngleIsNotProved) {
   const ClaimResult* h = claim_of(d, "a12", "the angle used is at y*'");
   ASSERT_NE(h, nullptr);
   EXPECT_EQ(h->verdict(), Verdict::unproved);
-  EXPECT_NE(h->message().find("is not stated"), std::string::npos) << h->message();
+  EXPECT_NE(dc::report::claim_message(*h).find("is not stated"), std::string::npos)
+      << dc::report::claim_message(*h);
 }
 
 TEST(KernelPremises, ArcDifferenceNeedsItsGreatCircleAndItsOrderStated) {
@@ -216,7 +223,8 @@ TEST(KernelPremises, ArcDifferenceNeedsItsGreatCircleAndItsOrderStated) {
   ASSERT_NE(circle, nullptr);
   EXPECT_EQ(circle->verdict(), Verdict::unproved);
   ASSERT_TRUE(circle->suggestion());
-  EXPECT_EQ(*circle->suggestion(), "pole = \"y*'\", equator = [\"x*\", \"z\", \"z*'\"]");
+  EXPECT_EQ(dc::report::suggestion_text(*circle),
+            "pole = \"y*'\", equator = [\"x*\", \"z\", \"z*'\"]");
 
   const std::string no_order =
       replaced(text, "[[steps.claims]]\narc = [\"x*\", \"z\"]\nvalue = '90deg - phi'\n",
@@ -227,7 +235,7 @@ TEST(KernelPremises, ArcDifferenceNeedsItsGreatCircleAndItsOrderStated) {
   ASSERT_NE(order, nullptr);
   EXPECT_EQ(order->verdict(), Verdict::unproved);
   ASSERT_TRUE(order->suggestion());
-  EXPECT_EQ(*order->suggestion(), "arc = [\"x*\", \"z\"], value = '90deg - phi'");
+  EXPECT_EQ(dc::report::suggestion_text(*order), "arc = [\"x*\", \"z\"], value = '90deg - phi'");
   // Stated, the order is proved.
   const CheckedDerivation paper = check_file(spherical);
   const ClaimResult* stated = claim_of(paper, "a31", "z lies between x* and z*'");
@@ -248,7 +256,7 @@ TEST(KernelAngles, RegressionATrueAngleWithoutAnAdjacentSideIsProved) {
   const CheckedDerivation d = check_text(text);
   const ClaimResult* c = claim_of(d, "a31", "angle y*'zx* = 90deg");
   ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->verdict(), Verdict::proved) << c->message();
+  EXPECT_EQ(c->verdict(), Verdict::proved) << dc::report::claim_message(*c);
   // And in the step as the paper has it, beside the claimed side.
   const std::string beside = replaced(
       test::read_text(test::source_path(spherical)), "[[steps.claims]]\narc = [\"x*\", \"z\"]\n",
@@ -269,7 +277,7 @@ TEST(KernelAngles, ATrueAngleIsProvedWithASideClaimedInAnotherStep) {
   const CheckedDerivation d = check_text(text);
   const ClaimResult* c = claim_of(d, "a23", "angle yy*'y* = 90deg + phi");
   ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->verdict(), Verdict::proved) << c->message();
+  EXPECT_EQ(c->verdict(), Verdict::proved) << dc::report::claim_message(*c);
   EXPECT_EQ(d.verdict(), Verdict::proved);
 }
 
@@ -278,7 +286,7 @@ TEST(KernelAngles, RegressionAFalseAngleAtTheWrongVertexIsRefuted) {
   EXPECT_EQ(test::failing_steps(d), std::set<std::string>{"a22"});
   const ClaimResult* c = claim_of(d, "a22", "angle y*'yy* = 90deg + phi");
   ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->verdict(), Verdict::refuted) << c->message();
+  EXPECT_EQ(c->verdict(), Verdict::refuted) << dc::report::claim_message(*c);
   EXPECT_TRUE(c->counterexample());
   // A false right angle at the wrong vertex, with no side there claimed.
   const std::string text = replaced(
@@ -289,7 +297,7 @@ TEST(KernelAngles, RegressionAFalseAngleAtTheWrongVertexIsRefuted) {
   const CheckedDerivation wrong = check_text(text);
   const ClaimResult* right = claim_of(wrong, "a31", "angle zx*y*' = 90deg");
   ASSERT_NE(right, nullptr);
-  EXPECT_EQ(right->verdict(), Verdict::refuted) << right->message();
+  EXPECT_EQ(right->verdict(), Verdict::refuted) << dc::report::claim_message(*right);
   EXPECT_TRUE(right->counterexample());
 }
 
@@ -300,7 +308,7 @@ TEST(KernelIssue13Corpus, MissingEntryFailsAtTheMethod) {
   EXPECT_EQ(d.verdict(), Verdict::refuted);
   EXPECT_TRUE(test::failing_steps(d).empty());
   EXPECT_EQ(coverage(d).verdict(), Verdict::refuted);
-  EXPECT_EQ(coverage(d).message().rfind("a22 is not derived", 0), 0u);
+  EXPECT_EQ(dc::report::claim_message(coverage(d)).rfind("a22 is not derived", 0), 0u);
 }
 
 // A CI proof of a directory fails, and says which file lacks which entry.
@@ -395,11 +403,11 @@ TEST(KernelAngles, ATrueObliqueAngleWithNoSideClaimedAnywhereIsProvedAndItsSuppl
   const CheckedDerivation proved = check_text(with_angle("90deg - phi"));
   const ClaimResult* c = claim_of(proved, "a11", "angle xy*'y* = 90deg - phi");
   ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->verdict(), Verdict::proved) << c->message();
+  EXPECT_EQ(c->verdict(), Verdict::proved) << dc::report::claim_message(*c);
   const CheckedDerivation refuted = check_text(with_angle("90deg + phi"));
   const ClaimResult* d = claim_of(refuted, "a11", "angle xy*'y* = 90deg + phi");
   ASSERT_NE(d, nullptr);
-  EXPECT_EQ(d->verdict(), Verdict::refuted) << d->message();
+  EXPECT_EQ(d->verdict(), Verdict::refuted) << dc::report::claim_message(*d);
   EXPECT_TRUE(d->counterexample());
 }
 

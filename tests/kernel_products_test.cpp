@@ -11,6 +11,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/derivation_mutants.hpp"
 
 namespace dc::kernel {
@@ -49,7 +50,8 @@ TEST(KernelProducts, TheShippedFileIsProvedAndStatesOnlyTheRotationMatrix) {
   // The three elementary matrices, then the ledger's coverage.
   ASSERT_EQ(d.setup().size(), 4u);
   EXPECT_EQ(d.setup()[0].what(), "matrix omega is the rotation about x by omega");
-  EXPECT_EQ(d.setup()[0].message(), "every entry agrees with the passive rotation of eq. (1)");
+  EXPECT_EQ(dc::report::claim_message(d.setup()[0]),
+            "every entry agrees with the passive rotation of eq. (1)");
   EXPECT_EQ(d.setup()[3].kind(), ClaimKind::structure);
   EXPECT_EQ(d.setup()[3].verdict(), Verdict::proved);
   for (const auto& row : d.matrix())
@@ -66,7 +68,7 @@ TEST(KernelProducts, AWrongElementaryEntryRefutesItsMatrixWithTheEntry) {
       check_mutant("['0', 'cos(omega)', 'sin(omega)']", "['0', 'cos(omega)', 'cos(omega)']");
   const ClaimResult& omega = d.setup()[0];
   EXPECT_EQ(omega.verdict(), Verdict::refuted);
-  EXPECT_EQ(omega.suggestion(), "sin(omega)");
+  EXPECT_EQ(dc::report::suggestion_text(omega), "sin(omega)");
   EXPECT_EQ(d.setup()[1].verdict(), Verdict::proved);
 }
 
@@ -75,9 +77,9 @@ TEST(KernelProducts, AWrongInstanceIsRefutedWithRowTimesColumn) {
       check_mutant("(-sin(phi))*(-sin(omega))'", "(-sin(phi))*(-cos(omega))'");
   const ClaimResult& instance = claim(step(d, "p12"), ClaimKind::instance);
   EXPECT_EQ(instance.verdict(), Verdict::refuted);
-  EXPECT_THAT(instance.message(), HasSubstr("row times column gives "));
+  EXPECT_THAT(dc::report::claim_message(instance), HasSubstr("row times column gives "));
   EXPECT_TRUE(instance.counterexample());
-  EXPECT_EQ(instance.suggestion(), "sin(omega)*sin(phi)");
+  EXPECT_EQ(dc::report::suggestion_text(instance), "sin(omega)*sin(phi)");
   EXPECT_EQ(claim(step(d, "p12"), ClaimKind::simplification).verdict(), Verdict::refuted);
 }
 
@@ -86,9 +88,10 @@ TEST(KernelProducts, AnInstanceEqualInValueButNotAsWrittenIsUnproved) {
                                            "'cos(phi)*(sin(omega)^2 + cos(omega)^2)'");
   const ClaimResult& instance = claim(step(d, "p11"), ClaimKind::instance);
   EXPECT_EQ(instance.verdict(), Verdict::unproved);
-  EXPECT_THAT(instance.message(), HasSubstr(", equal in value but not as written"));
+  EXPECT_THAT(dc::report::claim_message(instance),
+              HasSubstr(", equal in value but not as written"));
   EXPECT_FALSE(instance.counterexample());
-  EXPECT_EQ(instance.suggestion(), "cos(phi)");
+  EXPECT_EQ(dc::report::suggestion_text(instance), "cos(phi)");
 }
 
 TEST(KernelProducts, AWrongEntryOfTheRotationMatrixIsRefutedAgainstTheReference) {
@@ -103,8 +106,9 @@ TEST(KernelProducts, AWrongEntryOfTheRotationMatrixIsRefutedAgainstTheReference)
   const ClaimResult& matrix = claim(step(wrong, "a11"), ClaimKind::matrix);
   EXPECT_EQ(matrix.what(), "result = a11 of the matrix product");
   EXPECT_EQ(matrix.verdict(), Verdict::refuted);
-  EXPECT_THAT(matrix.message(), HasSubstr("the product of elementary rotations (xyz intrinsic, "
-                                          "passive, in omega, phi, kappa) gives "));
+  EXPECT_THAT(dc::report::claim_message(matrix),
+              HasSubstr("the product of elementary rotations (xyz intrinsic, "
+                        "passive, in omega, phi, kappa) gives "));
   EXPECT_TRUE(matrix.counterexample());
 }
 

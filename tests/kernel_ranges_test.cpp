@@ -10,6 +10,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/derivation_mutants.hpp"
 
 namespace dc::kernel {
@@ -50,14 +51,15 @@ TEST(KernelRanges, ASideInsideTheRangeOverTheWholeDomainIsProved) {
   const CheckedDerivation d = check_mutant("", "");
   const ClaimResult& side = side_x_star_z(d);
   EXPECT_EQ(side.verdict(), Verdict::proved);
-  EXPECT_THAT(side.message(), HasSubstr("ranges over (0°, 90°) in the domain, inside [0°, 180°]"));
+  EXPECT_THAT(dc::report::claim_message(side),
+              HasSubstr("ranges over (0°, 90°) in the domain, inside [0°, 180°]"));
 }
 
 TEST(KernelRanges, ANegativeSideWithTheRightCosineIsRefutedWithAPointInTheDomain) {
   const CheckedDerivation d = check_mutant("value = '90deg - phi'", "value = 'phi - 90deg'");
   const ClaimResult& side = side_x_star_z(d);
   EXPECT_EQ(side.verdict(), Verdict::refuted);
-  EXPECT_THAT(side.message(),
+  EXPECT_THAT(dc::report::claim_message(side),
               HasSubstr("ranges over (-90°, 0°) in the domain, not inside [0°, 180°]"));
   ASSERT_TRUE(side.counterexample());
   EXPECT_EQ(side.counterexample()->right_value, "0°");
@@ -68,7 +70,7 @@ TEST(KernelRanges, ASideBeyondAHalfTurnIsRefutedAgainst180Degrees) {
   const CheckedDerivation d = check_mutant("value = '90deg - phi'", "value = '270deg + phi'");
   const ClaimResult& side = side_x_star_z(d);
   EXPECT_EQ(side.verdict(), Verdict::refuted);
-  EXPECT_THAT(side.message(),
+  EXPECT_THAT(dc::report::claim_message(side),
               HasSubstr("ranges over (270°, 360°) in the domain, not inside [0°, 180°]"));
   ASSERT_TRUE(side.counterexample());
   EXPECT_EQ(side.counterexample()->right_value, "180°");
@@ -78,7 +80,7 @@ TEST(KernelRanges, AConstantSideOutsideTheRangeIsRefutedEverywhere) {
   const CheckedDerivation d = check_mutant("value = '90deg'", "value = '-270deg'");
   const ClaimResult* side = &a31_side(d, "x*", "z*'");
   EXPECT_EQ(side->verdict(), Verdict::refuted);
-  EXPECT_THAT(side->message(), HasSubstr("is -270°, not inside [0°, 180°]"));
+  EXPECT_THAT(dc::report::claim_message(*side), HasSubstr("is -270°, not inside [0°, 180°]"));
 }
 
 }  // namespace

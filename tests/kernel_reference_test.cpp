@@ -10,6 +10,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/reference.hpp"
+#include "report/claim_message.hpp"
 #include "support/test_support.hpp"
 #include "trig/internal_error.hpp"
 
@@ -31,7 +32,7 @@ TEST(KernelReference, TheDeclaredConventionGivesTheMatrixAndNoSetupClaim) {
   EXPECT_TRUE(setup.empty());
   ASSERT_TRUE(r.matrix);
   EXPECT_EQ(r.description, "xyz intrinsic, passive, in omega, phi, kappa");
-  EXPECT_EQ(r.missing, "");
+  EXPECT_TRUE(r.missing.detail.empty());
   const GiNaC::ex phi = *d.symbols->find("phi");
   // a31 of the omega-phi-kappa matrix is sin(phi), by the decider.
   EXPECT_TRUE(context.decide((*r.matrix)[2][0], GiNaC::sin(phi)).proved()) << (*r.matrix)[2][0];
@@ -42,7 +43,7 @@ TEST(KernelReference, TheDeclaredConventionGivesTheMatrixAndNoSetupClaim) {
   EXPECT_EQ(right.kind(), ClaimKind::matrix);
   EXPECT_EQ(right.verdict(), Verdict::proved);
   EXPECT_EQ(right.position(), (derivation::SourcePosition{7, 2}));
-  EXPECT_THAT(right.message(),
+  EXPECT_THAT(dc::report::claim_message(right),
               HasSubstr("the product of elementary rotations (xyz intrinsic, passive, in omega, "
                         "phi, kappa) gives sin(phi)"));
 
@@ -60,10 +61,13 @@ TEST(KernelReference, NoConventionMeansNoMatrixAndAnUnprovedClaim) {
   const ReferenceMatrix r = reference_matrix(context, setup);
   EXPECT_FALSE(r.matrix);
   EXPECT_TRUE(setup.empty());
-  EXPECT_EQ(r.missing, "the derivation declares no reference convention");
+  EXPECT_EQ(r.missing.kind, FindingKind::reference_missing);
+  EXPECT_TRUE(r.missing.label.empty());  // no convention declared
   const ClaimResult c = reference_claim(context, r, "a11", 0, 0, GiNaC::ex(1), {});
   EXPECT_EQ(c.verdict(), Verdict::unproved);
-  EXPECT_EQ(c.message(), r.missing);
+  ASSERT_EQ(c.findings().size(), 1u);
+  EXPECT_EQ(c.findings()[0].kind, FindingKind::reference_missing);
+  EXPECT_EQ(dc::report::claim_message(c), "the derivation declares no reference convention");
 }
 
 TEST(KernelReference, AMatrixOverBudgetIsAnUnprovedSetupClaimWithTheReason) {
@@ -80,9 +84,12 @@ TEST(KernelReference, AMatrixOverBudgetIsAnUnprovedSetupClaimWithTheReason) {
   EXPECT_EQ(setup[0].kind(), ClaimKind::setup);
   EXPECT_EQ(setup[0].verdict(), Verdict::unproved);
   EXPECT_EQ(setup[0].position(), d.reference->position);
-  EXPECT_THAT(r.missing, HasSubstr("the reference matrix (xyz intrinsic, passive, in omega, phi, "
-                                   "kappa) could not be computed: "));
-  EXPECT_EQ(setup[0].message(), r.missing);
+  EXPECT_EQ(r.missing.label, "xyz intrinsic, passive, in omega, phi, kappa");
+  EXPECT_FALSE(r.missing.detail.empty());  // the budget's account
+  EXPECT_THAT(dc::report::claim_message(setup[0]),
+              HasSubstr("the reference matrix (xyz intrinsic, passive, in omega, phi, "
+                        "kappa) could not be computed: " +
+                        r.missing.detail));
 }
 
 TEST(KernelReference, AnUndeclaredAngleIsAnInternalError) {

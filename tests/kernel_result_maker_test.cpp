@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "kernel/result_maker.hpp"
+#include "report/claim_message.hpp"
 
 namespace dc::kernel::detail {
 namespace {
@@ -20,16 +21,20 @@ ClaimResult make(const std::string& what, ClaimKind kind, Verdict verdict,
 TEST(KernelResultMaker, AClaimKeepsWhatItIsGiven) {
   trig::Counterexample point;
   point.left_value = "1";
-  const ClaimResult c = ResultMaker::claim("side ab = 90deg", ClaimKind::side, {3, 4},
-                                           Verdict::refuted, "why", point, "phi");
+  const ClaimResult c =
+      ResultMaker::claim("side ab = 90deg", ClaimKind::side, {3, 4}, Verdict::refuted, "why", point,
+                         suggestion(Suggestion::Field::rule, {}, {}, "law-of-cosines"));
   EXPECT_EQ(c.what(), "side ab = 90deg");
   EXPECT_EQ(c.kind(), ClaimKind::side);
   EXPECT_EQ(c.position(), (derivation::SourcePosition{3, 4}));
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(c.message(), "why");
+  EXPECT_EQ(dc::report::claim_message(c), "why");
   ASSERT_TRUE(c.counterexample());
   EXPECT_EQ(c.counterexample()->left_value, "1");
-  EXPECT_EQ(c.suggestion(), "phi");
+  ASSERT_TRUE(c.suggestion());
+  EXPECT_EQ(c.suggestion()->field, Suggestion::Field::rule);
+  EXPECT_EQ(c.suggestion()->name, "law-of-cosines");
+  EXPECT_EQ(dc::report::suggestion_text(c), "rule = \"law-of-cosines\"");
   EXPECT_FALSE(c.consequence_of());
   EXPECT_EQ(c.model_claim(), nullptr);
 }
@@ -38,20 +43,21 @@ TEST(KernelResultMaker, CombiningTakesTheWorseVerdictAndItsReason) {
   ClaimResult c = make("side", ClaimKind::side, Verdict::proved, "cosine right");
   ResultMaker::combine(c, make("", ClaimKind::side, Verdict::proved, "range right"));
   EXPECT_EQ(c.verdict(), Verdict::proved);
-  EXPECT_EQ(c.message(), "cosine right; range right");
+  EXPECT_EQ(dc::report::claim_message(c), "cosine right; range right");
   ResultMaker::combine(c, make("", ClaimKind::side, Verdict::unproved, "range unknown"));
   EXPECT_EQ(c.verdict(), Verdict::unproved);
-  EXPECT_EQ(c.message(), "range unknown");  // the failure replaces a proof's reason
+  EXPECT_EQ(dc::report::claim_message(c),
+            "range unknown");  // the failure replaces a proof's reason
   ResultMaker::combine(c, make("", ClaimKind::side, Verdict::refuted, "range wrong"));
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(c.message(), "range unknown; range wrong");
+  EXPECT_EQ(dc::report::claim_message(c), "range unknown; range wrong");
 }
 
 TEST(KernelResultMaker, AConsequenceLosesItsSuggestion) {
   ClaimResult c = make("instance", ClaimKind::instance, Verdict::refuted);
-  ResultMaker::set_suggestion(c, "cos(phi)");
-  ResultMaker::set_consequence(c, "side ab = phi");
-  EXPECT_EQ(c.consequence_of(), "side ab = phi");
+  ResultMaker::set_suggestion(c, suggestion(Suggestion::Field::rule, {}, {}, "law-of-cosines"));
+  ResultMaker::set_consequence(c, 0);
+  EXPECT_EQ(c.consequence_of(), std::optional<std::size_t>(0));
   EXPECT_FALSE(c.suggestion());
 }
 
@@ -67,7 +73,8 @@ TEST(KernelResultMaker, AStepTiesEachFailureToTheEarliestFailingStage) {
   EXPECT_EQ(s.equation(), "(3)");
   EXPECT_EQ(s.verdict(), Verdict::refuted);
   EXPECT_FALSE(s.claims()[0].consequence_of());  // a stated claim is its own cause
-  for (std::size_t i = 1; i < 4; ++i) EXPECT_EQ(s.claims()[i].consequence_of(), "side ab = phi");
+  for (std::size_t i = 1; i < 4; ++i)
+    EXPECT_EQ(s.claims()[i].consequence_of(), std::optional<std::size_t>(0));
   EXPECT_FALSE(s.claims()[4].consequence_of());
 }
 
@@ -79,7 +86,7 @@ TEST(KernelResultMaker, AFailingSimplificationIsTheCauseWhenTheClaimsHold) {
   const StepResult s = ResultMaker::step("s", "", "a11", "", {}, claims);
   EXPECT_EQ(s.verdict(), Verdict::refuted);
   EXPECT_FALSE(s.claims()[1].consequence_of());
-  EXPECT_EQ(s.claims()[2].consequence_of(), "simplification");
+  EXPECT_EQ(s.claims()[2].consequence_of(), std::optional<std::size_t>(1));
 }
 
 TEST(KernelResultMaker, NothingCheckedIsNeverProved) {
@@ -105,7 +112,8 @@ TEST(KernelResultMaker, TheOverallVerdictCountsFilesNotChecked) {
   EXPECT_TRUE(ResultMaker::overall({&d}, {}, 0).proved());
   EXPECT_EQ(ResultMaker::overall({&d}, {}, 1).verdict(), Verdict::unproved);
   const Comparison refuted = ResultMaker::comparison(
-      "a11", "xyz", {{"spherical", "1"}}, make("a11 agrees", ClaimKind::matrix, Verdict::refuted));
+      "a11", "xyz", {{"spherical", "1"}}, make("a11 agrees", ClaimKind::matrix, Verdict::refuted),
+      std::make_shared<expr::SymbolTable>());
   EXPECT_EQ(refuted.entry(), "a11");
   EXPECT_EQ(ResultMaker::overall({&d}, {refuted}, 0).verdict(), Verdict::refuted);
 }

@@ -12,6 +12,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/derivation_mutants.hpp"
 
 namespace dc::kernel {
@@ -66,7 +67,8 @@ TEST(KernelSphericalRules, TheShippedRulesAreProvedWithTheirHypotheses) {
   EXPECT_EQ(right.what(), "right angle at x*', opposite the hypotenuse xx*");
   const ClaimResult& angle = claim(d, "a23", ClaimKind::hypothesis, "the angle used");
   EXPECT_EQ(angle.verdict(), Verdict::proved);
-  EXPECT_EQ(angle.message(), "the claimed angle yy*'z* is enclosed by the sides y*'y and y*'z*");
+  EXPECT_EQ(dc::report::claim_message(angle),
+            "the claimed angle yy*'z* is enclosed by the sides y*'y and y*'z*");
   EXPECT_EQ(claim(d, "a31", ClaimKind::hypothesis, "great circle").verdict(), Verdict::proved);
   EXPECT_EQ(claim(d, "a31", ClaimKind::hypothesis, "lies between").verdict(), Verdict::proved);
   for (const auto& id : {"a11", "a23", "a31"})
@@ -77,9 +79,10 @@ TEST(KernelSphericalRules, AnUnstatedRightAngleIsUnprovedWithTheClaimToAdd) {
   const CheckedDerivation d = check_text(without_claim("right-angle = [\"x\", \"x*'\", \"x*\"]"));
   const ClaimResult& c = claim(d, "a11", ClaimKind::hypothesis, "right angle at x*'");
   EXPECT_EQ(c.verdict(), Verdict::unproved);
-  EXPECT_THAT(c.message(), HasSubstr("is the rule's hypothesis but is not stated"));
-  EXPECT_THAT(c.message(), HasSubstr("(the construction proves it)"));
-  EXPECT_EQ(c.suggestion(), "right-angle = [\"x\", \"x*'\", \"x*\"]");
+  EXPECT_THAT(dc::report::claim_message(c),
+              HasSubstr("is the rule's hypothesis but is not stated"));
+  EXPECT_THAT(dc::report::claim_message(c), HasSubstr("(the construction proves it)"));
+  EXPECT_EQ(dc::report::suggestion_text(c), "right-angle = [\"x\", \"x*'\", \"x*\"]");
   EXPECT_EQ(step(d, "a11").verdict(), Verdict::unproved);
 }
 
@@ -87,7 +90,7 @@ TEST(KernelSphericalRules, AMissingLegRefutesTheInstance) {
   const CheckedDerivation d = check_text(without_claim("arc = [\"x*'\", \"x\"]"));
   const ClaimResult& c = claim(d, "a11", ClaimKind::instance);
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(c.message(), "the step does not claim the side x*'x the rule needs");
+  EXPECT_EQ(dc::report::claim_message(c), "the step does not claim the side x*'x the rule needs");
 }
 
 TEST(KernelSphericalRules, AWrongInstanceIsRefutedWithTheRulesInstance) {
@@ -96,9 +99,9 @@ TEST(KernelSphericalRules, AWrongInstanceIsRefutedWithTheRulesInstance) {
                           "instance = 'cos(phi)*sin(kappa)'"));
   const ClaimResult& c = claim(d, "a11", ClaimKind::instance);
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_THAT(c.message(), HasSubstr(", not the instance written"));
+  EXPECT_THAT(dc::report::claim_message(c), HasSubstr(", not the instance written"));
   EXPECT_TRUE(c.counterexample());
-  EXPECT_EQ(c.suggestion(), "cos(phi)*cos(kappa)");
+  EXPECT_EQ(dc::report::suggestion_text(c), "cos(phi)*cos(kappa)");
 }
 
 TEST(KernelSphericalRules, AnInstanceEqualInValueButNotInFormIsUnproved) {
@@ -107,7 +110,7 @@ TEST(KernelSphericalRules, AnInstanceEqualInValueButNotInFormIsUnproved) {
                           "instance = 'cos(phi)*cos(kappa)*(sin(omega)^2 + cos(omega)^2)'"));
   const ClaimResult& c = claim(d, "a11", ClaimKind::instance);
   EXPECT_EQ(c.verdict(), Verdict::unproved);
-  EXPECT_THAT(c.message(),
+  EXPECT_THAT(dc::report::claim_message(c),
               HasSubstr("equal in value to the instance written but not the same formula"));
   EXPECT_FALSE(c.counterexample());
 }
@@ -116,10 +119,10 @@ TEST(KernelSphericalRules, AnUnstatedAngleLeavesTheLawOfCosinesUnproved) {
   const CheckedDerivation d = check_text(without_claim("angle = [\"y\", \"y*'\", \"z*\"]"));
   const ClaimResult& h = claim(d, "a23", ClaimKind::hypothesis, "the angle used");
   EXPECT_EQ(h.verdict(), Verdict::unproved);
-  EXPECT_EQ(h.suggestion(), "angle = [\"y\", \"y*'\", \"z*\"]");
+  EXPECT_EQ(dc::report::suggestion_text(h), "angle = [\"y\", \"y*'\", \"z*\"]");
   const ClaimResult& i = claim(d, "a23", ClaimKind::instance);
   EXPECT_EQ(i.verdict(), Verdict::unproved);
-  EXPECT_EQ(i.message(), "no angle at y*' is claimed");
+  EXPECT_EQ(dc::report::claim_message(i), "no angle at y*' is claimed");
 }
 
 TEST(KernelSphericalRules, AnUnstatedGreatCircleAndBetweennessAreUnprovedWithTheClaims) {
@@ -127,13 +130,15 @@ TEST(KernelSphericalRules, AnUnstatedGreatCircleAndBetweennessAreUnprovedWithThe
       check_text(without_claim("pole = \"y*'\"\nequator = [\"x*\", \"z\", \"z*'\"]"));
   const ClaimResult& circle = claim(no_pole, "a31", ClaimKind::hypothesis, "great circle");
   EXPECT_EQ(circle.verdict(), Verdict::unproved);
-  EXPECT_EQ(circle.suggestion(), "pole = \"y*'\", equator = [\"x*\", \"z\", \"z*'\"]");
+  EXPECT_EQ(dc::report::suggestion_text(circle),
+            "pole = \"y*'\", equator = [\"x*\", \"z\", \"z*'\"]");
 
   const CheckedDerivation no_arc = check_text(without_claim("arc = [\"x*\", \"z\"]"));
   const ClaimResult& order = claim(no_arc, "a31", ClaimKind::hypothesis, "lies between");
   EXPECT_EQ(order.verdict(), Verdict::unproved);
-  EXPECT_THAT(order.message(), HasSubstr("is the rule's hypothesis but is not stated"));
-  EXPECT_EQ(order.suggestion(), "arc = [\"x*\", \"z\"], value = '90deg - phi'");
+  EXPECT_THAT(dc::report::claim_message(order),
+              HasSubstr("is the rule's hypothesis but is not stated"));
+  EXPECT_EQ(dc::report::suggestion_text(order), "arc = [\"x*\", \"z\"], value = '90deg - phi'");
 }
 
 TEST(KernelSphericalRules, AnAngleBetweenOtherSidesRefutesTheLawOfCosines) {
@@ -142,7 +147,7 @@ TEST(KernelSphericalRules, AnAngleBetweenOtherSidesRefutesTheLawOfCosines) {
                           "\nangle = [\"y\", \"y*'\", \"y*\"]"));
   const ClaimResult& h = claim(d, "a23", ClaimKind::hypothesis, "the angle used");
   EXPECT_EQ(h.verdict(), Verdict::refuted);
-  EXPECT_EQ(h.message(),
+  EXPECT_EQ(dc::report::claim_message(h),
             "the law of cosines for yz* needs the angle at y*' between y*'y and y*'z*, not the "
             "angle yy*'y*");
   EXPECT_EQ(claim(d, "a23", ClaimKind::instance).verdict(), Verdict::refuted);
@@ -155,7 +160,7 @@ TEST(KernelSphericalRules, ARuleOutsideTheCatalogueIsUnproved) {
   const CheckedDerivation d = check(std::make_shared<derivation::Derivation>(std::move(model)));
   const ClaimResult& rule = claim(d, "a31", ClaimKind::hypothesis, "rule pythagoras");
   EXPECT_EQ(rule.verdict(), Verdict::unproved);
-  EXPECT_EQ(rule.message(), "unknown rule");
+  EXPECT_EQ(dc::report::claim_message(rule), "unknown rule");
   EXPECT_EQ(step(d, "a31").verdict(), Verdict::unproved);
 }
 

@@ -10,6 +10,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/derivation_mutants.hpp"
 
 namespace dc::kernel {
@@ -39,7 +40,7 @@ const ClaimResult& refuted(const CheckedDerivation& d, const std::string& id, Cl
 
 TEST(KernelSphericalSuggestions, AWrongSignOfASideIsCorrected) {
   const CheckedDerivation d = check_mutant("value = '90deg - phi'", "value = '90deg + phi'");
-  EXPECT_EQ(refuted(d, "a31", ClaimKind::side).suggestion(), "90deg - phi");
+  EXPECT_EQ(dc::report::suggestion_text(refuted(d, "a31", ClaimKind::side)), "90deg - phi");
 }
 
 TEST(KernelSphericalSuggestions, ARightValueOnTheWrongSideNamesTheSide) {
@@ -47,7 +48,7 @@ TEST(KernelSphericalSuggestions, ARightValueOnTheWrongSideNamesTheSide) {
                                            "arc = [\"x*\", \"x\"]\nvalue = 'phi'");
   const ClaimResult& side = refuted(d, "a11", ClaimKind::side);
   EXPECT_EQ(side.what(), "side x*x = phi");
-  EXPECT_EQ(side.suggestion(), "arc = [\"x*\", \"x*'\"]");
+  EXPECT_EQ(dc::report::suggestion_text(side), "arc = [\"x*\", \"x*'\"]");
 }
 
 TEST(KernelSphericalSuggestions, ASideNoSlipProvesHasNoSuggestion) {
@@ -62,19 +63,19 @@ TEST(KernelSphericalSuggestions, AWrongAngleIsCorrected) {
   const CheckedDerivation d =
       check_mutant("angle = [\"y\", \"y*'\", \"z*\"]\nvalue = '90deg - phi'",
                    "angle = [\"y\", \"y*'\", \"z*\"]\nvalue = '90deg + phi'");
-  EXPECT_EQ(refuted(d, "a23", ClaimKind::angle).suggestion(), "90deg - phi");
+  EXPECT_EQ(dc::report::suggestion_text(refuted(d, "a23", ClaimKind::angle)), "90deg - phi");
 }
 
 TEST(KernelSphericalSuggestions, ARightAngleAtTheWrongVertexIsMoved) {
   const CheckedDerivation d = check_mutant("right-angle = [\"x\", \"x*'\", \"x*\"]",
                                            "right-angle = [\"x*'\", \"x\", \"x*\"]");
-  EXPECT_EQ(refuted(d, "a11", ClaimKind::right_angle).suggestion(),
+  EXPECT_EQ(dc::report::suggestion_text(refuted(d, "a11", ClaimKind::right_angle)),
             "right-angle = [\"x\", \"x*'\", \"x*\"]");
 }
 
 TEST(KernelSphericalSuggestions, AResultWithTheWrongSignIsCorrected) {
   const CheckedDerivation d = check_mutant("result = 'sin(phi)'", "result = '-sin(phi)'");
-  EXPECT_EQ(refuted(d, "a31", ClaimKind::simplification).suggestion(), "sin(phi)");
+  EXPECT_EQ(dc::report::suggestion_text(refuted(d, "a31", ClaimKind::simplification)), "sin(phi)");
 }
 
 TEST(KernelSphericalSuggestions, TheLawOfCosinesNamedAsARightTriangleIsRenamed) {
@@ -86,7 +87,8 @@ TEST(KernelSphericalSuggestions, TheLawOfCosinesNamedAsARightTriangleIsRenamed) 
   text.replace(rule, std::string("rule = \"law-of-cosines\"").size(), "rule = \"right-triangle\"");
   const CheckedDerivation d =
       check(std::make_shared<derivation::Derivation>(derivation::load_text(text, "m.toml")));
-  EXPECT_EQ(refuted(d, "a23", ClaimKind::hypothesis).suggestion(), "rule = \"law-of-cosines\"");
+  EXPECT_EQ(dc::report::suggestion_text(refuted(d, "a23", ClaimKind::hypothesis)),
+            "rule = \"law-of-cosines\"");
 }
 
 }  // namespace

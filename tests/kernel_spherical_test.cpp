@@ -18,9 +18,13 @@
 namespace dc::kernel {
 namespace {
 
-using ::testing::HasSubstr;
-
 const std::string spherical = "derivations/tewinkel-1963-spherical.toml";
+
+// Zero in the kernel's normal form: the same value, however GiNaC holds it.
+bool zero_in_normal_form(const GiNaC::ex& e) {
+  trig::Budget budget;
+  return trig::normal_form(e, budget).numerator.is_zero();
+}
 
 CheckedDerivation check_mutant(const std::string& from, const std::string& to,
                                const CheckOptions& options = {}) {
@@ -78,10 +82,26 @@ TEST(KernelSpherical, AWrongSideIsRefutedAgainstTheConstructionsCosine) {
   const ClaimResult& side = claim(step(d, "a31"), ClaimKind::side, "side zz*'");
   EXPECT_EQ(side.what(), "side zz*' = kappa");
   EXPECT_EQ(side.verdict(), Verdict::refuted);
-  EXPECT_THAT(side.message(),
-              HasSubstr("cos(kappa) = cos(kappa), but the construction gives cos zz*' = "));
+  // What was compared: cos(kappa), in normal form, with the construction's
+  // cos zz*', which is cos(phi).
+  const GiNaC::ex kappa = *d.model().symbols->find("kappa");
+  const GiNaC::ex phi = *d.model().symbols->find("phi");
+  ASSERT_FALSE(side.findings().empty());
+  const Finding& cosine = side.findings().front();
+  EXPECT_EQ(cosine.kind, FindingKind::side_cosine);
+  EXPECT_EQ(cosine.verdict, Verdict::refuted);
+  EXPECT_EQ(cosine.points, (std::vector<std::string>{"z", "z*'"}));
+  ASSERT_TRUE(cosine.claimed && cosine.normal_form && cosine.given && cosine.decider_reason);
+  EXPECT_TRUE(cosine.claimed->is_equal(kappa)) << *cosine.claimed;
+  EXPECT_TRUE(cosine.normal_form->is_equal(GiNaC::cos(kappa))) << *cosine.normal_form;
+  EXPECT_TRUE(zero_in_normal_form(*cosine.given - GiNaC::cos(phi))) << *cosine.given;
   EXPECT_TRUE(side.counterexample());
-  EXPECT_EQ(side.suggestion(), "phi");
+  // The suggestion is the value the construction proves, as a value.
+  ASSERT_TRUE(side.suggestion());
+  EXPECT_EQ(side.suggestion()->field, Suggestion::Field::angle_value);
+  EXPECT_EQ(side.suggestion()->verdict, Verdict::proved);
+  ASSERT_TRUE(side.suggestion()->value);
+  EXPECT_TRUE(side.suggestion()->value->is_equal(phi)) << *side.suggestion()->value;
 }
 
 TEST(KernelSpherical, APointOffTheEquatorRefutesThePole) {
@@ -90,15 +110,24 @@ TEST(KernelSpherical, APointOffTheEquatorRefutesThePole) {
   const ClaimResult& pole = claim(step(d, "a31"), ClaimKind::pole);
   EXPECT_EQ(pole.what(), "y*' is a pole of the great circle through x* z y*");
   EXPECT_EQ(pole.verdict(), Verdict::refuted);
-  EXPECT_THAT(pole.message(), HasSubstr("cos y*'y* = 0"));
+  // The pole's own finding gives way to the failing point's.
+  ASSERT_EQ(pole.findings().size(), 1u);
+  EXPECT_EQ(pole.findings()[0].kind, FindingKind::pole_point);
+  EXPECT_EQ(pole.findings()[0].points, (std::vector<std::string>{"y*'", "y*"}));
 }
 
 TEST(KernelSpherical, AnArcThatIsNotTheTargetsIsRefutedWithTheTarget) {
   const CheckedDerivation d = check_mutant("target = \"a31\"", "target = \"a13\"");
   const ClaimResult& target = claim(step(d, "a31"), ClaimKind::structure, "is the target");
   EXPECT_EQ(target.verdict(), Verdict::refuted);
-  EXPECT_EQ(target.message(), "a13 is the cosine of the arc from x to z*, not x*z");
-  EXPECT_EQ(target.suggestion(), "a31");
+  ASSERT_EQ(target.findings().size(), 1u);
+  EXPECT_EQ(target.findings()[0].kind, FindingKind::target_arc);
+  EXPECT_EQ(target.findings()[0].label, "a13");
+  // The arc, then the new and the old axis the target's arc joins.
+  EXPECT_EQ(target.findings()[0].points, (std::vector<std::string>{"x*", "z", "x", "z*"}));
+  ASSERT_TRUE(target.suggestion());
+  EXPECT_EQ(target.suggestion()->field, Suggestion::Field::target);
+  EXPECT_EQ(target.suggestion()->name, "a31");
 }
 
 TEST(KernelSpherical, AWrongResultFailsTheSimplificationAndTheGeometry) {
@@ -107,12 +136,19 @@ TEST(KernelSpherical, AWrongResultFailsTheSimplificationAndTheGeometry) {
   EXPECT_EQ(a31.verdict(), Verdict::refuted);
   const ClaimResult& simplification = claim(a31, ClaimKind::simplification);
   EXPECT_EQ(simplification.verdict(), Verdict::refuted);
-  EXPECT_EQ(simplification.suggestion(), "sin(phi)");
+  const GiNaC::ex phi = *d.model().symbols->find("phi");
+  ASSERT_TRUE(simplification.suggestion() && simplification.suggestion()->value);
+  EXPECT_EQ(simplification.suggestion()->field, Suggestion::Field::expression);
+  EXPECT_TRUE(simplification.suggestion()->value->is_equal(GiNaC::sin(phi)));
   const ClaimResult& geometry = claim(a31, ClaimKind::geometry);
   EXPECT_EQ(geometry.what(), "result = cos zx* in the construction");
   EXPECT_EQ(geometry.verdict(), Verdict::refuted);
-  EXPECT_EQ(geometry.message().rfind("the construction gives sin(phi)", 0), 0u)
-      << geometry.message();
+  ASSERT_EQ(geometry.findings().size(), 1u);
+  const Finding& gives = geometry.findings()[0];
+  EXPECT_EQ(gives.kind, FindingKind::construction_gives);
+  ASSERT_TRUE(gives.claimed && gives.given);
+  EXPECT_TRUE(gives.claimed->is_equal(GiNaC::cos(phi)));
+  EXPECT_TRUE(zero_in_normal_form(*gives.given - GiNaC::sin(phi))) << *gives.given;
 }
 
 TEST(KernelSpherical, AConstructionOverBudgetLeavesEveryStepUnproved) {
@@ -122,11 +158,14 @@ TEST(KernelSpherical, AConstructionOverBudgetLeavesEveryStepUnproved) {
   EXPECT_EQ(d.verdict(), Verdict::unproved);
   EXPECT_NE(d.construction_failure(), "");
   EXPECT_EQ(d.setup().front().verdict(), Verdict::unproved);
-  EXPECT_THAT(d.setup().front().message(), HasSubstr("the construction could not be built: "));
+  ASSERT_EQ(d.setup().front().findings().size(), 1u);
+  EXPECT_EQ(d.setup().front().findings()[0].kind, FindingKind::construction_failed);
+  EXPECT_EQ(d.setup().front().findings()[0].detail, d.construction_failure());
   for (const auto& s : d.steps()) {
     EXPECT_EQ(s.verdict(), Verdict::unproved) << s.id();
-    EXPECT_EQ(claim(s, ClaimKind::structure, "construction").message(),
-              "the construction was not built");
+    const ClaimResult& missing = claim(s, ClaimKind::structure, "construction");
+    ASSERT_EQ(missing.findings().size(), 1u);
+    EXPECT_EQ(missing.findings()[0].kind, FindingKind::construction_missing);
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/derivation_mutants.hpp"
 #include "trig/budget.hpp"
 #include "trig/normal_form.hpp"
@@ -73,8 +74,8 @@ TEST(KernelSubstitution, AWrongPlaneRotationIsRefutedWithTheRotationOfAxes) {
       check_mutant("'ys*cos(omega) + zs*sin(omega)'", "'ys*cos(omega) - zs*sin(omega)'");
   const ClaimResult& y1 = d.setup()[0];
   EXPECT_EQ(y1.verdict(), Verdict::refuted);
-  EXPECT_THAT(y1.message(), HasSubstr("plane analytic geometry gives y1 = "));
-  EXPECT_EQ(y1.suggestion(), "cos(omega)*ys + sin(omega)*zs");
+  EXPECT_THAT(dc::report::claim_message(y1), HasSubstr("plane analytic geometry gives y1 = "));
+  EXPECT_EQ(dc::report::suggestion_text(y1), "cos(omega)*ys + sin(omega)*zs");
   EXPECT_EQ(d.setup()[1].verdict(), Verdict::proved);
 }
 
@@ -106,7 +107,7 @@ TEST(KernelSubstitution, ARowDefinedTwiceIsRefutedAndTheMissingRowNamed) {
             Verdict::refuted);
   const ClaimResult& coverage = d.setup().back();
   EXPECT_EQ(coverage.verdict(), Verdict::refuted);
-  EXPECT_THAT(coverage.message(), HasSubstr("a21, a22 and a23 are not derived"));
+  EXPECT_THAT(dc::report::claim_message(coverage), HasSubstr("a21, a22 and a23 are not derived"));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "derivation/loader.hpp"
 #include "expr/parser.hpp"
 #include "kernel/check.hpp"
+#include "report/claim_message.hpp"
 #include "support/test_support.hpp"
 
 namespace dc::kernel {
@@ -54,7 +55,7 @@ TEST_P(KernelTeaching, PinpointsTheStepTheClaimAndTheFix) {
   EXPECT_EQ(cause->verdict(), Verdict::refuted);
   EXPECT_EQ(cause->what().rfind(m.claim, 0), 0u) << cause->what();
   ASSERT_TRUE(cause->suggestion()) << cause->what();
-  EXPECT_EQ(*cause->suggestion(), m.suggestion);
+  EXPECT_EQ(dc::report::suggestion_text(*cause), m.suggestion);
   EXPECT_TRUE(cause->counterexample() || cause->kind() == ClaimKind::structure ||
               cause->kind() == ClaimKind::hypothesis)
       << cause->what();
@@ -138,9 +139,10 @@ TEST(KernelTeaching, EverySignOfAClaimedSideIsPinpointedAndFixed) {
           EXPECT_TRUE(c.counterexample()) << mutated;
           ASSERT_TRUE(c.suggestion()) << mutated;
           // The fix restores the value (printed in our syntax).
-          const GiNaC::ex fixed = expr::parse_expression(*c.suggestion(), *copy->symbols);
+          const GiNaC::ex fixed =
+              expr::parse_expression(dc::report::suggestion_text(c), *copy->symbols);
           EXPECT_TRUE((fixed - claim.value->value).expand().is_zero())
-              << mutated << " -> " << *c.suggestion();
+              << mutated << " -> " << dc::report::suggestion_text(c);
         }
         EXPECT_TRUE(found) << mutated;
         ++mutants;

@@ -17,6 +17,7 @@
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
 #include "methods/identify.hpp"
+#include "report/claim_message.hpp"
 #include "support/derivation_mutants.hpp"
 #include "support/test_support.hpp"
 
@@ -37,7 +38,8 @@ TEST(ZxzDerivation, EveryClaimIsProved) {
   for (const auto& s : d.steps()) {
     targets.push_back(s.target());
     for (const auto& c : s.claims()) {
-      EXPECT_EQ(c.verdict(), Verdict::proved) << s.id() << ": " << c.what() << ": " << c.message();
+      EXPECT_EQ(c.verdict(), Verdict::proved)
+          << s.id() << ": " << c.what() << ": " << dc::report::claim_message(c);
       ++claims;
     }
   }
@@ -90,7 +92,7 @@ TEST(ZxzDerivation, ASignFlipInOneClaimFailsExactlyThatStep) {
   for (const auto& c : d.steps()[5].claims()) {
     if (c.what().rfind("angle xNx* = 180deg + theta", 0) == 0) {
       found = true;
-      EXPECT_EQ(c.verdict(), Verdict::refuted) << c.message();
+      EXPECT_EQ(c.verdict(), Verdict::refuted) << dc::report::claim_message(c);
     }
   }
   EXPECT_TRUE(found);

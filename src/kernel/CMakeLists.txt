@@ -4,6 +4,7 @@ add_library(dc_kernel STATIC
   check.cpp
   completeness.cpp
   corrections.cpp
+  degrees.cpp
   decide_claim.cpp
   instance_rewrites.cpp
   model_shape.cpp

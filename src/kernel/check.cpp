@@ -68,7 +68,8 @@ void compare_group(const std::string& matrix,
                    const std::vector<const CheckedDerivation*>& derivations,
                    const trig::IdentityDecider& decider, std::vector<Comparison>& result) {
   // Each file has its own symbol table; compare in one, by symbol name.
-  expr::SymbolTable common;
+  const auto common_table = std::make_shared<expr::SymbolTable>();
+  expr::SymbolTable& common = *common_table;
   std::vector<GiNaC::exmap> renames;
   for (const auto* d : derivations) {
     GiNaC::exmap rename;
@@ -102,8 +103,8 @@ void compare_group(const std::string& matrix,
                                                 values[k].first + " against " + values[0].first));
         }
       }
-      result.push_back(
-          detail::ResultMaker::comparison(entry, matrix, std::move(values), std::move(claim)));
+      result.push_back(detail::ResultMaker::comparison(entry, matrix, std::move(values),
+                                                       std::move(claim), common_table));
     }
   }
 }

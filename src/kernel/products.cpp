@@ -47,9 +47,12 @@ CheckedDerivation check_products(const Context& context,
           ClaimResult entry = ResultMaker::claim(
               "", ClaimKind::setup, m.entries[i][j].position, v,
               entry_name(m.name.text, i, j) + " should be " + context.show(expected[i][j]));
-          ResultMaker::set_suggestion(entry, context.show(expected[i][j]));
+          ResultMaker::set_suggestion(entry,
+                                      suggestion(Suggestion::Field::expression, expected[i][j]));
           ResultMaker::combine(claim, entry);
-          if (!claim.suggestion()) ResultMaker::set_suggestion(claim, context.show(expected[i][j]));
+          if (!claim.suggestion())
+            ResultMaker::set_suggestion(claim,
+                                        suggestion(Suggestion::Field::expression, expected[i][j]));
         }
       }
     }
@@ -112,7 +115,8 @@ CheckedDerivation check_products(const Context& context,
               "row times column gives " + context.show(expr::expand_or_keep(*expected)) +
                   (v.proved() ? ", equal in value but not as written" : ""),
               v.proved() ? std::nullopt : v.counterexample());
-          ResultMaker::set_suggestion(c, context.show(expr::expand_or_keep(*expected)));
+          ResultMaker::set_suggestion(
+              c, suggestion(Suggestion::Field::expression, expr::expand_or_keep(*expected)));
           claims.push_back(std::move(c));
         }
       }

@@ -1,12 +1,9 @@
 #include "kernel/ranges.hpp"
 
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
-#include <cln/integer_io.h>
-#include <cln/rational_io.h>
-
+#include "kernel/degrees.hpp"
 #include "trig/angles.hpp"
 #include "trig/outside_fragment.hpp"
 
@@ -87,39 +84,6 @@ std::map<std::string, std::pair<GiNaC::numeric, GiNaC::numeric>> AngleBox::degre
   return result;
 }
 
-std::string degrees_text(const cln::cl_RA& pi_multiple) {
-  const cln::cl_RA d = pi_multiple * 180;
-  std::ostringstream s;
-  if (cln::denominator(d) == 1) {
-    s << d;
-    return s.str();
-  }
-  // A finite decimal when the denominator is 2^i 5^j.
-  cln::cl_I den = cln::denominator(d);
-  int places = 0;
-  cln::cl_I rest = den;
-  while (cln::zerop(cln::mod(rest, 2)) || cln::zerop(cln::mod(rest, 5))) {
-    rest = cln::zerop(cln::mod(rest, 2)) ? cln::exquo(rest, 2) : cln::exquo(rest, 5);
-  }
-  if (rest == 1) {
-    cln::cl_RA scaled = d;
-    while (cln::denominator(scaled) != 1) {
-      scaled = scaled * 10;
-      ++places;
-    }
-    const cln::cl_I n = cln::numerator(scaled);
-    std::ostringstream digits;
-    digits << cln::abs(n);
-    std::string text = digits.str();
-    const auto p = static_cast<std::size_t>(places);
-    if (text.size() <= p) text.insert(0, p + 1 - text.size(), '0');
-    text.insert(text.size() - p, ".");
-    return (cln::minusp(n) ? "-" : "") + text;
-  }
-  s << d;
-  return s.str();
-}
-
 AngleBox angle_box(const derivation::Derivation& d) {
   AngleBox box;
   for (const auto& angle : d.angles) {
@@ -147,35 +111,28 @@ AngleBox angle_box(const derivation::Derivation& d) {
   return box;
 }
 
-RangeCheck check_range(const GiNaC::ex& value, const std::string& shown, const AngleBox& box,
-                       bool strict) {
+RangeCheck check_range(const GiNaC::ex& value, const AngleBox& box, bool strict) {
   RangeCheck result;
+  result.facts.strict = strict;
   const auto f = linear_in_box(value, box);
-  if (!f) {
-    result.message = shown + " is not linear in the angles, so its range is not checked";
-    return result;
-  }
+  if (!f) return result;
   const auto low_corner = extreme_corner(*f, box, false);
   const auto high_corner = extreme_corner(*f, box, true);
   const cln::cl_RA low = evaluate(*f, low_corner);
   const cln::cl_RA high = evaluate(*f, high_corner);
+  result.facts.linear = true;
+  result.facts.low = low;
+  result.facts.high = high;
   const bool constant = low == high;
-  const std::string interval = strict ? "(0°, 180°)" : "[0°, 180°]";
-  const std::string range = constant ? degrees_text(low) + "°"
-                                     : "(" + degrees_text(low) + "°, " + degrees_text(high) + "°)";
   // Over the open box a non-constant linear function takes exactly the open
   // interval between its corner values; a constant takes its one value.
   const bool below = constant ? (strict ? !cln::plusp(low) : cln::minusp(low)) : cln::minusp(low);
   const bool above = constant ? (strict ? !(high < 1) : high > 1) : high > 1;
-  const std::string takes =
-      constant ? shown + " is " + range : shown + " ranges over " + range + " in the domain";
   if (!below && !above) {
     result.verdict = trig::Verdict::proved;
-    result.message = takes + ", inside " + interval;
     return result;
   }
   result.verdict = trig::Verdict::refuted;
-  result.message = takes + ", not inside " + interval;
   // A point strictly inside the box where the bound is broken: along the
   // segment from the centre to the offending corner, past the crossing.
   const cln::cl_RA bound = below ? cln::cl_RA(0) : cln::cl_RA(1);

@@ -15,7 +15,8 @@ namespace {
 // reference UNPROVED; anything else propagates as the bug it is.
 void missing_reference(ReferenceMatrix& r, derivation::SourcePosition position,
                        const std::string& why, std::vector<ClaimResult>& setup) {
-  r.missing = "the reference matrix (" + r.description + ") could not be computed: " + why;
+  r.missing.label = r.description;
+  r.missing.detail = why;
   setup.push_back(ResultMaker::claim("reference matrix", ClaimKind::setup, position,
                                      Verdict::unproved, r.missing));
 }
@@ -24,11 +25,9 @@ void missing_reference(ReferenceMatrix& r, derivation::SourcePosition position,
 
 ReferenceMatrix reference_matrix(const Context& context, std::vector<ClaimResult>& setup) {
   ReferenceMatrix r;
+  r.missing = finding(FindingKind::reference_missing);
   const auto& model = context.model();
-  if (!model.reference) {
-    r.missing = "the derivation declares no reference convention";
-    return r;
-  }
+  if (!model.reference) return r;
   const auto& spec = *model.reference;
   std::string angle_names;
   std::vector<GiNaC::ex> angles;
@@ -65,9 +64,12 @@ ClaimResult reference_claim(const Context& context, const ReferenceMatrix& refer
                               reference.missing);
   }
   const GiNaC::ex& entry = (*reference.matrix)[row][column];
+  Finding f = finding(FindingKind::reference_gives);
+  f.label = reference.description;
+  f.claimed = value;
+  f.given = entry;
   return ResultMaker::claim(what, ClaimKind::matrix, position, context.decide(value, entry),
-                            "the product of elementary rotations (" + reference.description +
-                                ") gives " + context.show(entry));
+                            std::move(f));
 }
 
 }  // namespace dc::kernel::detail

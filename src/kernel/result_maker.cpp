@@ -6,15 +6,15 @@ namespace dc::kernel::detail {
 
 ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
                                derivation::SourcePosition position, Verdict verdict,
-                               std::string message,
-                               std::optional<trig::Counterexample> counterexample,
-                               std::optional<std::string> suggestion) {
+                               Finding finding, std::optional<trig::Counterexample> counterexample,
+                               std::optional<Suggestion> suggestion) {
   ClaimResult c;
   c.what_ = std::move(what);
   c.kind_ = kind;
   c.position_ = position;
   c.verdict_ = verdict;
-  c.message_ = std::move(message);
+  finding.verdict = verdict;
+  c.findings_.push_back(std::move(finding));
   c.counterexample_ = std::move(counterexample);
   c.suggestion_ = std::move(suggestion);
   return c;
@@ -22,26 +22,44 @@ ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
 
 ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
                                derivation::SourcePosition position,
-                               const trig::IdentityVerdict& verdict, const std::string& context) {
-  std::string message = context.empty() ? verdict.reason() : context + ": " + verdict.reason();
-  return claim(std::move(what), kind, position, verdict.verdict(), std::move(message),
+                               const trig::IdentityVerdict& verdict, Finding finding) {
+  finding.decider_reason = verdict.reason();
+  return claim(std::move(what), kind, position, verdict.verdict(), std::move(finding),
                verdict.counterexample());
 }
 
-void ResultMaker::set_suggestion(ClaimResult& claim, std::string suggestion) {
+ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
+                               derivation::SourcePosition position, Verdict verdict,
+                               std::string note, std::optional<trig::Counterexample> counterexample,
+                               std::optional<Suggestion> suggestion) {
+  Finding finding;
+  finding.note = std::move(note);
+  return claim(std::move(what), kind, position, verdict, std::move(finding),
+               std::move(counterexample), std::move(suggestion));
+}
+
+ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
+                               derivation::SourcePosition position,
+                               const trig::IdentityVerdict& verdict, const std::string& note) {
+  Finding finding;
+  finding.note = note;
+  return claim(std::move(what), kind, position, verdict, std::move(finding));
+}
+
+void ResultMaker::set_suggestion(ClaimResult& claim, Suggestion suggestion) {
   claim.suggestion_ = std::move(suggestion);
 }
 
 void ResultMaker::combine(ClaimResult& claim, const ClaimResult& other) {
   const Verdict v = trig::combine({claim.verdict_, other.verdict_});
   if (other.verdict_ != Verdict::proved && claim.verdict_ == Verdict::proved) {
-    claim.message_ = other.message_;
+    // The failure is what the claim is about; the passed check is dropped.
+    claim.findings_ = other.findings_;
     claim.counterexample_ = other.counterexample_;
-  } else if (other.verdict_ != Verdict::proved) {
-    claim.message_ += "; " + other.message_;
-    if (!claim.counterexample_) claim.counterexample_ = other.counterexample_;
   } else {
-    claim.message_ += "; " + other.message_;
+    claim.findings_.insert(claim.findings_.end(), other.findings_.begin(), other.findings_.end());
+    if (other.verdict_ != Verdict::proved && !claim.counterexample_)
+      claim.counterexample_ = other.counterexample_;
   }
   claim.verdict_ = v;
 }
@@ -72,20 +90,21 @@ int stage(ClaimKind kind) {
 void mark_consequences(std::vector<ClaimResult>& claims) {
   for (auto& c : claims) {
     if (c.verdict() == Verdict::proved || stage(c.kind()) == 0) continue;
-    const ClaimResult* root = nullptr;
-    for (const auto& earlier : claims) {
+    std::optional<std::size_t> root;
+    for (std::size_t i = 0; i < claims.size(); ++i) {
+      const ClaimResult& earlier = claims[i];
       if (earlier.verdict() == Verdict::proved || stage(earlier.kind()) >= stage(c.kind()))
         continue;
-      if (root == nullptr || stage(earlier.kind()) < stage(root->kind())) root = &earlier;
+      if (!root || stage(earlier.kind()) < stage(claims[*root].kind())) root = i;
     }
-    if (root != nullptr) ResultMaker::set_consequence(c, root->what());
+    if (root) ResultMaker::set_consequence(c, *root);
   }
 }
 
 }  // namespace
 
-void ResultMaker::set_consequence(ClaimResult& claim, std::string cause) {
-  claim.consequence_of_ = std::move(cause);
+void ResultMaker::set_consequence(ClaimResult& claim, std::size_t cause) {
+  claim.consequence_of_ = cause;
   // A fix of a consequence would bend it to the wrong cause: fix the cause.
   claim.suggestion_.reset();
 }
@@ -120,6 +139,10 @@ CheckedDerivation ResultMaker::derivation(
   d.verdict_ = trig::combine(verdicts);
   d.setup_ = std::move(setup);
   d.steps_ = std::move(steps);
+  // The findings are printed with the derivation's symbols.
+  for (auto& c : d.setup_) c.symbols_ = d.model_->symbols;
+  for (auto& s : d.steps_)
+    for (auto& c : s.claims_) c.symbols_ = d.model_->symbols;
   d.matrix_ = matrix;
   return d;
 }
@@ -137,7 +160,9 @@ OverallVerdict ResultMaker::overall(const std::vector<const CheckedDerivation*>&
 
 Comparison ResultMaker::comparison(std::string entry, std::string matrix,
                                    std::vector<std::pair<std::string, std::string>> values,
-                                   ClaimResult claim) {
+                                   ClaimResult claim,
+                                   std::shared_ptr<const expr::SymbolTable> symbols) {
+  claim.symbols_ = std::move(symbols);
   Comparison c;
   c.entry_ = std::move(entry);
   c.matrix_ = std::move(matrix);

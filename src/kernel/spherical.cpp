@@ -25,17 +25,26 @@ using trig::Verdict;
 
 namespace {
 const ex right_angle = GiNaC::Pi / 2;
+
+// The range check of `value` as a claim's second finding.
+ClaimResult range_claim(ClaimKind kind, derivation::SourcePosition position, const ex& value,
+                        const RangeCheck& r) {
+  Finding f = finding(FindingKind::range);
+  f.claimed = value;
+  f.range = r.facts;
+  return ResultMaker::claim("", kind, position, r.verdict, std::move(f), r.witness);
+}
 }  // namespace
 
-// e in the kernel's normal form, for messages; e itself if that fails.
-std::string SphericalChecker::simplified(const ex& e) const {
+// e in the kernel's normal form, to show a reader; e itself if that fails.
+ex SphericalChecker::simplified(const ex& e) const {
   try {
     trig::Budget budget = context_.budget();
-    return context_.show(trig::simplify(e, budget));
+    return trig::simplify(e, budget);
   } catch (const trig::OutsideFragment&) {
-    return context_.show(e);
+    return e;
   } catch (const trig::BudgetExceeded&) {
-    return context_.show(e);
+    return e;
   }
 }
 
@@ -67,17 +76,19 @@ std::vector<ClaimResult> SphericalChecker::build() {
   if (failure.empty()) {
     setup.push_back(ResultMaker::claim(
         what, ClaimKind::setup, model_.points.empty() ? where : model_.points.front().name.position,
-        Verdict::proved,
-        "every point built exactly as a unit vector by rotations (Rodrigues' formula)"));
+        Verdict::proved, finding(FindingKind::construction_built)));
     built_ = true;
   } else {
     construction_failure_ = failure;
-    setup.push_back(ResultMaker::claim(what, ClaimKind::setup, where, Verdict::unproved,
-                                       "the construction could not be built: " + failure));
+    Finding f = finding(FindingKind::construction_failed);
+    f.detail = failure;
+    setup.push_back(ResultMaker::claim(what, ClaimKind::setup, where, Verdict::unproved, f));
   }
   if (!context_.box_valid()) {
-    setup.push_back(ResultMaker::claim("domain of the angles", ClaimKind::setup, {1, 1},
-                                       Verdict::unproved, context_.box_error()));
+    Finding f = finding(FindingKind::domain_invalid);
+    f.detail = context_.box_error();
+    setup.push_back(
+        ResultMaker::claim("domain of the angles", ClaimKind::setup, {1, 1}, Verdict::unproved, f));
   }
   reference_ = reference_matrix(context_, setup);
   return setup;
@@ -165,18 +176,15 @@ ClaimResult SphericalChecker::check_arc(const SphericalStep& s, const Claim& c) 
   const std::string shown = context_.show_angle(value);
   const ex cosine = dot(a, b);
   const trig::IdentityVerdict v = context_.decide(GiNaC::cos(value), cosine);
-  // Said as a teacher would: what the claim gives, and what the geometry does.
-  std::string how = "cos(" + shown + ") against the construction's cos " + arc_label(a, b) + " = " +
-                    context_.show(cosine);
-  if (v.verdict() == Verdict::refuted) {
-    how = "cos(" + shown + ") = " + simplified(GiNaC::cos(value)) +
-          ", but the construction gives cos " + arc_label(a, b) + " = " + context_.show(cosine);
-  }
+  // What the claim gives, and what the geometry does.
+  Finding f = finding(FindingKind::side_cosine, {a, b});
+  f.claimed = value;
+  f.given = cosine;
+  if (v.verdict() == Verdict::refuted) f.normal_form = simplified(GiNaC::cos(value));
   ClaimResult claim = ResultMaker::claim("side " + arc_label(a, b) + " = " + shown, ClaimKind::side,
-                                         c.position, v, how);
-  const RangeCheck range = check_range(value, shown, context_.box(), false);
-  ResultMaker::combine(claim, ResultMaker::claim("", ClaimKind::side, c.position, range.verdict,
-                                                 range.message, range.witness));
+                                         c.position, v, std::move(f));
+  ResultMaker::combine(claim, range_claim(ClaimKind::side, c.position, value,
+                                          check_range(value, context_.box(), false)));
   if (claim.verdict() == Verdict::refuted) {
     if (auto fix = suggest_arc(s, c)) ResultMaker::set_suggestion(claim, *fix);
   }
@@ -197,20 +205,18 @@ ClaimResult SphericalChecker::check_angle(const SphericalStep& s, const Claim& c
 
   if (right) {
     const trig::IdentityVerdict v = context_.decide(dot(a, b), dot(a, vertex) * dot(b, vertex));
-    ClaimResult claim =
-        ResultMaker::claim(what, kind, c.position, v,
-                           label + " is right when " + arc_label(a, b) + " has cosine cos " +
-                               arc_label(vertex, a) + " cos " + arc_label(vertex, b));
+    Finding f = finding(FindingKind::right_angle, {a, vertex, b});
+    f.claimed = dot(a, b);
+    f.given = dot(a, vertex) * dot(b, vertex);
+    ClaimResult claim = ResultMaker::claim(what, kind, c.position, v, std::move(f));
     if (claim.verdict() == Verdict::refuted) {
       if (auto fix = suggest_right_angle(s, c)) ResultMaker::set_suggestion(claim, *fix);
     }
     return claim;
   }
   ClaimResult claim = angle_from_points(a, vertex, b, value, what, kind, c.position, s);
-  ResultMaker::combine(claim, [&] {
-    const RangeCheck r = check_range(value, shown, context_.box(), false);
-    return ResultMaker::claim("", kind, c.position, r.verdict, r.message, r.witness);
-  }());
+  ResultMaker::combine(
+      claim, range_claim(kind, c.position, value, check_range(value, context_.box(), false)));
   if (claim.verdict() == Verdict::refuted) {
     if (auto fix = suggest_angle(s, c)) ResultMaker::set_suggestion(claim, *fix);
   }
@@ -238,46 +244,46 @@ ClaimResult SphericalChecker::angle_from_points(const std::string& a, const std:
                                                 derivation::SourcePosition position,
                                                 const SphericalStep& s) const {
   const ex numerator = dot(a, b) - dot(a, vertex) * dot(b, vertex);
-  const std::string cosines = "the construction's cos " + arc_label(a, b) + " - cos " +
-                              arc_label(vertex, a) + " cos " + arc_label(vertex, b);
-  const std::string shown = context_.show_angle(value);
+  const auto angle_finding = [&](FindingKind k) {
+    Finding f = finding(k, {a, vertex, b});
+    f.claimed = value;
+    f.given = numerator;
+    return f;
+  };
   if (context_.decide(GiNaC::cos(value), 0).proved()) {
     return ResultMaker::claim(what, kind, position, context_.decide(numerator, 0),
-                              "a right angle at " + vertex + ": " + cosines + " must be 0");
+                              angle_finding(FindingKind::angle_is_right));
   }
   const auto side_a = side_value(s, vertex, a);
   const auto side_b = side_value(s, vertex, b);
   if (side_a && side_b) {
+    Finding f = angle_finding(FindingKind::angle_with_sides);
+    f.sides = {*side_a, *side_b};
     ClaimResult claim = ResultMaker::claim(
         what, kind, position,
         context_.decide(GiNaC::cos(value) * GiNaC::sin(*side_a) * GiNaC::sin(*side_b), numerator),
-        "cos(" + shown + ") sin " + arc_label(vertex, a) + " sin " + arc_label(vertex, b) +
-            " against " + cosines);
+        std::move(f));
     // sin of the enclosing sides must be positive for the formula to give C.
-    for (const ex& side : {*side_a, *side_b}) {
-      const RangeCheck r = check_range(side, context_.show_angle(side), context_.box(), true);
-      ResultMaker::combine(claim,
-                           ResultMaker::claim("", kind, position, r.verdict, r.message, r.witness));
-    }
+    for (const ex& side : {*side_a, *side_b})
+      ResultMaker::combine(
+          claim, range_claim(kind, position, side, check_range(side, context_.box(), true)));
     return claim;
   }
   const ex sin2_a = 1 - GiNaC::pow(dot(vertex, a), 2);
   const ex sin2_b = 1 - GiNaC::pow(dot(vertex, b), 2);
   const trig::IdentityVerdict squares =
       context_.decide(GiNaC::pow(GiNaC::cos(value), 2) * sin2_a * sin2_b, GiNaC::pow(numerator, 2));
-  const std::string sides = arc_label(vertex, a) + " and " + arc_label(vertex, b);
   if (squares.verdict() == Verdict::refuted) {
     return ResultMaker::claim(what, kind, position, squares,
-                              "cos^2(" + shown + ") sin^2 " + arc_label(vertex, a) + " sin^2 " +
-                                  arc_label(vertex, b) + " against the square of " + cosines);
+                              angle_finding(FindingKind::angle_squares));
   }
-  return ResultMaker::claim(what, kind, position, Verdict::unproved,
-                            squares.proved() ? "the construction gives the angle as " + shown +
-                                                   " or its supplement; claim the "
-                                                   "sides " +
-                                                   sides + " to tell which"
-                                             : "the angle could not be decided without the sides " +
-                                                   sides + ": " + squares.reason());
+  if (squares.proved()) {
+    return ResultMaker::claim(what, kind, position, Verdict::unproved,
+                              angle_finding(FindingKind::angle_or_supplement));
+  }
+  Finding undecided = angle_finding(FindingKind::angle_undecided);
+  undecided.detail = squares.reason();
+  return ResultMaker::claim(what, kind, position, Verdict::unproved, std::move(undecided));
 }
 
 ClaimResult SphericalChecker::check_pole(const Claim& c) const {
@@ -287,12 +293,14 @@ ClaimResult SphericalChecker::check_pole(const Claim& c) const {
     equator += (i > 1 ? " " : "") + c.points[i].text;
   const std::string what = pole + " is a pole of the great circle through " + equator;
   ClaimResult claim = ResultMaker::claim(what, ClaimKind::pole, c.position, Verdict::proved,
-                                         "each point is 90° from " + pole);
+                                         finding(FindingKind::pole, {pole}));
   for (std::size_t i = 1; i < c.points.size(); ++i) {
     const trig::IdentityVerdict v = context_.decide(dot(pole, c.points[i].text), 0);
     if (!v.proved()) {
-      ResultMaker::combine(claim, ResultMaker::claim("", ClaimKind::pole, c.position, v,
-                                                     "cos " + pole + c.points[i].text + " = 0"));
+      Finding f = finding(FindingKind::pole_point, {pole, c.points[i].text});
+      f.claimed = dot(pole, c.points[i].text);
+      ResultMaker::combine(claim,
+                           ResultMaker::claim("", ClaimKind::pole, c.position, v, std::move(f)));
     }
   }
   return claim;
@@ -314,7 +322,8 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
   const std::string result_text = context_.show(s.result.value);
   if (!built_) {
     claims.push_back(ResultMaker::claim("construction", ClaimKind::structure, s.position,
-                                        Verdict::unproved, "the construction was not built"));
+                                        Verdict::unproved,
+                                        finding(FindingKind::construction_missing)));
     return ResultMaker::step(s.id.text, s.equation, s.target.text, result_text, s.position,
                              std::move(claims));
   }
@@ -326,13 +335,14 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
   const std::string& a = s.arc[0].text;
   const std::string& b = s.arc[1].text;
   const bool arc_fits = same_pair(a, b, new_axis, old_axis);
+  Finding target_finding = finding(FindingKind::target_arc, {a, b, new_axis, old_axis});
+  target_finding.label = s.target.text;
   ClaimResult target = ResultMaker::claim(
       "arc " + arc_label(a, b) + " is the target " + s.target.text, ClaimKind::structure,
-      s.arc[0].position, arc_fits ? Verdict::proved : Verdict::refuted,
-      s.target.text + " is the cosine of the arc from " + new_axis + " to " + old_axis +
-          (arc_fits ? "" : ", not " + arc_label(a, b)));
+      s.arc[0].position, arc_fits ? Verdict::proved : Verdict::refuted, std::move(target_finding));
   if (!arc_fits) {
-    if (auto fix = suggest_target(s)) ResultMaker::set_suggestion(target, *fix);
+    if (auto fix = suggest_target(s))
+      ResultMaker::set_suggestion(target, suggestion(Suggestion::Field::target, {}, {}, *fix));
   }
   claims.push_back(std::move(target));
   std::vector<std::string> others;
@@ -342,8 +352,8 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
   claims.push_back(ResultMaker::claim(
       "arc " + arc_label(a, b) + " is a side of the triangle", ClaimKind::structure,
       s.triangle.front().position, in_triangle ? Verdict::proved : Verdict::refuted,
-      in_triangle ? "the third vertex is " + others.front()
-                  : "the triangle must have both ends of the arc as vertices"));
+      finding(FindingKind::triangle_side, in_triangle ? std::vector<std::string>{others.front()}
+                                                      : std::vector<std::string>{})));
 
   for (const auto& c : s.claims) {
     switch (c.kind) {
@@ -363,18 +373,23 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
   if (in_triangle) check_rule(s, a, b, others.front(), claims);
 
   const std::string instance_text = context_.show(s.instance.value);
-  ClaimResult simplification = ResultMaker::claim("instance " + instance_text + " = " + result_text,
-                                                  ClaimKind::simplification, s.result.position,
-                                                  context_.decide(s.instance, s.result));
+  Finding identity = finding(FindingKind::identity);
+  identity.claimed = s.instance.value;
+  identity.given = s.result.value;
+  ClaimResult simplification = ResultMaker::claim(
+      "instance " + instance_text + " = " + result_text, ClaimKind::simplification,
+      s.result.position, context_.decide(s.instance, s.result), std::move(identity));
   if (simplification.verdict() == Verdict::refuted) {
     if (auto fix = suggest_result(s)) ResultMaker::set_suggestion(simplification, *fix);
   }
   claims.push_back(std::move(simplification));
   const ex cosine = dot(new_axis, old_axis);
-  claims.push_back(
-      ResultMaker::claim("result = cos " + arc_label(new_axis, old_axis) + " in the construction",
-                         ClaimKind::geometry, s.result.position, context_.decide(s.result, cosine),
-                         "the construction gives " + context_.show(cosine)));
+  Finding gives = finding(FindingKind::construction_gives, {new_axis, old_axis});
+  gives.claimed = s.result.value;
+  gives.given = cosine;
+  claims.push_back(ResultMaker::claim(
+      "result = cos " + arc_label(new_axis, old_axis) + " in the construction", ClaimKind::geometry,
+      s.result.position, context_.decide(s.result, cosine), std::move(gives)));
   claims.push_back(reference_claim(context_, reference_, s.target.text,
                                    static_cast<std::size_t>(row), static_cast<std::size_t>(column),
                                    s.result.value, s.result.position));

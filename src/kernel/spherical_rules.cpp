@@ -27,43 +27,56 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
                                   const std::string& b, const std::string& vertex,
                                   std::vector<ClaimResult>& claims) const {
   const auto rule = sphere::rule_from_name(s.rule.text);
-  const auto instance_claim = [&](const std::optional<ex>& expected, const std::string& how,
-                                  Verdict without = Verdict::refuted) {
+  using Outcome = RuleInstance::Outcome;
+  // `instance` carries the rule, its inputs and, when they are all claimed,
+  // what it gives; the outcome is decided here.
+  const auto instance_claim = [&](RuleInstance instance, Verdict without = Verdict::refuted) {
     const std::string what = "instance " + context_.show(s.instance.value) + " is the " +
                              s.rule.text + " rule applied to the claims";
-    if (!expected) {
+    Finding f = finding(FindingKind::rule_instance);
+    if (!instance.expected) {
+      f.instance = std::move(instance);
       claims.push_back(
-          ResultMaker::claim(what, ClaimKind::instance, s.instance.position, without, how));
+          ResultMaker::claim(what, ClaimKind::instance, s.instance.position, without, f));
       return;
     }
-    if (expected->is_equal(s.instance.value)) {
-      claims.push_back(ResultMaker::claim(what, ClaimKind::instance, s.instance.position,
-                                          Verdict::proved,
-                                          how + " gives " + context_.show(*expected)));
+    const ex expected = *instance.expected;
+    if (expected.is_equal(s.instance.value)) {
+      instance.outcome = Outcome::same_formula;
+      f.instance = std::move(instance);
+      claims.push_back(
+          ResultMaker::claim(what, ClaimKind::instance, s.instance.position, Verdict::proved, f));
       return;
     }
-    const trig::IdentityVerdict v = context_.decide(s.instance, *expected);
-    ClaimResult c = ResultMaker::claim(
-        what, ClaimKind::instance, s.instance.position,
-        v.proved() ? Verdict::unproved : Verdict::refuted,
-        how + " gives " + context_.show(*expected) +
-            (v.proved() ? ", equal in value to the instance written but not the same formula"
-                        : ", not the instance written"),
-        v.proved() ? std::nullopt : v.counterexample());
-    ResultMaker::set_suggestion(c, context_.show(*expected));
+    const trig::IdentityVerdict v = context_.decide(s.instance, expected);
+    instance.outcome = v.proved() ? Outcome::equal_in_value : Outcome::differs;
+    f.instance = std::move(instance);
+    f.claimed = s.instance.value;
+    ClaimResult c = ResultMaker::claim(what, ClaimKind::instance, s.instance.position,
+                                       v.proved() ? Verdict::unproved : Verdict::refuted, f,
+                                       v.proved() ? std::nullopt : v.counterexample());
+    Suggestion fix = suggestion(Suggestion::Field::expression, expected);
+    fix.verdict = Verdict::unproved;  // the rule's own instance, to be written
+    ResultMaker::set_suggestion(c, std::move(fix));
     claims.push_back(std::move(c));
   };
   const auto side = [&](const std::string& p, const std::string& q) -> std::optional<ex> {
     if (const Claim* c = find_arc(s, p, q)) return c->value->value;
     return std::nullopt;
   };
-  const auto missing = [&](const std::string& p, const std::string& q) {
-    return "the step does not claim the side " + arc_label(p, q) + " the rule needs";
+  const auto without_input = [&](Outcome outcome, std::vector<std::string> points) {
+    RuleInstance r;
+    r.rule = *rule;
+    r.outcome = outcome;
+    r.points = std::move(points);
+    return r;
   };
 
   if (!rule) {
+    Finding f = finding(FindingKind::rule_unknown);
+    f.label = s.rule.text;
     claims.push_back(ResultMaker::claim("rule " + s.rule.text, ClaimKind::hypothesis,
-                                        s.rule.position, Verdict::unproved, "unknown rule"));
+                                        s.rule.position, Verdict::unproved, f));
     return;
   }
   switch (*rule) {
@@ -71,26 +84,28 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
       const trig::IdentityVerdict v = context_.decide(dot(a, b), dot(vertex, a) * dot(vertex, b));
       const std::string what =
           "right angle at " + vertex + ", opposite the hypotenuse " + arc_label(a, b);
+      Finding premise = finding(FindingKind::right_triangle, {a, b, vertex});
+      premise.claimed = dot(a, b);
+      premise.given = dot(vertex, a) * dot(vertex, b);
       ClaimResult hypothesis =
-          ResultMaker::claim(what, ClaimKind::hypothesis, s.rule.position, v,
-                             "cos " + arc_label(a, b) + " = cos " + arc_label(vertex, a) + " cos " +
-                                 arc_label(vertex, b) + " in the construction");
+          ResultMaker::claim(what, ClaimKind::hypothesis, s.rule.position, v, premise);
       if (hypothesis.verdict() == Verdict::refuted) {
         if (auto fix = suggest_rule(s, a, b, vertex)) ResultMaker::set_suggestion(hypothesis, *fix);
       } else if (!states_right_angle(s, a, vertex, b)) {
         // A true premise the step does not state is not a proof of the step.
-        hypothesis = ResultMaker::claim(
-            what, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
-            "the right angle at " + vertex + " is the rule's hypothesis but is not stated: add a " +
-                "right-angle claim" + (v.proved() ? " (the construction proves it)" : ""));
+        Finding unstated = finding(FindingKind::right_angle_unstated, {vertex});
+        unstated.construction_proves = v.proved();
+        hypothesis = ResultMaker::claim(what, ClaimKind::hypothesis, s.rule.position,
+                                        Verdict::unproved, unstated);
         if (v.proved()) {
           ResultMaker::set_suggestion(
-              hypothesis, "right-angle = [\"" + a + "\", \"" + vertex + "\", \"" + b + "\"]");
+              hypothesis, suggestion(Suggestion::Field::right_angle, std::nullopt, {a, vertex, b}));
         }
         // A right angle claimed at the wrong vertex is the one mistake here.
-        for (const auto& c : claims) {
-          if (c.kind() == ClaimKind::right_angle && c.verdict() != Verdict::proved) {
-            ResultMaker::set_consequence(hypothesis, c.what());
+        for (std::size_t i = 0; i < claims.size(); ++i) {
+          if (claims[i].kind() == ClaimKind::right_angle &&
+              claims[i].verdict() != Verdict::proved) {
+            ResultMaker::set_consequence(hypothesis, i);
             break;
           }
         }
@@ -98,58 +113,51 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
       claims.push_back(std::move(hypothesis));
       const auto leg1 = side(vertex, a), leg2 = side(vertex, b);
       if (!leg1 || !leg2) {
-        instance_claim(std::nullopt, missing(vertex, !leg1 ? a : b));
+        instance_claim(without_input(Outcome::missing_side, {vertex, !leg1 ? a : b}));
       } else {
-        instance_claim(sphere::right_triangle(*leg1, *leg2),
-                       "cos c = cos a cos b with legs " + arc_label(vertex, a) + " = " +
-                           context_.show_angle(*leg1) + ", " + arc_label(vertex, b) + " = " +
-                           context_.show_angle(*leg2));
+        RuleInstance r = without_input(Outcome::differs, {vertex, a, b});
+        r.inputs = {*leg1, *leg2};
+        r.expected = sphere::right_triangle(*leg1, *leg2);
+        instance_claim(std::move(r));
       }
       return;
     }
     case sphere::Rule::law_of_cosines: {
       const Claim* angle = find_angle(s, vertex, a, b);
+      const std::string what =
+          "the angle used is at " + vertex + ", opposite the side " + arc_label(a, b);
       if (angle == nullptr) {
         // Not stated: the rule cannot be applied, but nothing claimed is false.
+        Suggestion add = suggestion(Suggestion::Field::angle, std::nullopt, {a, vertex, b});
+        add.verdict = Verdict::unproved;  // a claim to add, its value the student's
         claims.push_back(ResultMaker::claim(
-            "the angle used is at " + vertex + ", opposite the side " + arc_label(a, b),
-            ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
-            "the angle at " + vertex + " between " + arc_label(vertex, a) + " and " +
-                arc_label(vertex, b) +
-                " is the rule's hypothesis but is not stated: add an angle claim",
-            std::nullopt, "angle = [\"" + a + "\", \"" + vertex + "\", \"" + b + "\"]"));
-        instance_claim(std::nullopt, "no angle at " + vertex + " is claimed", Verdict::unproved);
+            what, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
+            finding(FindingKind::angle_unstated, {a, vertex, b}), std::nullopt, add));
+        instance_claim(without_input(Outcome::no_angle, {vertex}), Verdict::unproved);
         return;
       }
+      const std::vector<std::string> used{a, vertex, b, angle->points[0].text,
+                                          angle->points[2].text};
       if (!same_pair(angle->points[0].text, angle->points[2].text, a, b)) {
-        claims.push_back(ResultMaker::claim(
-            "the angle used is at " + vertex + ", opposite the side " + arc_label(a, b),
-            ClaimKind::hypothesis, s.rule.position, Verdict::refuted,
-            "the law of cosines for " + arc_label(a, b) + " needs the angle at " + vertex +
-                " between " + arc_label(vertex, a) + " and " + arc_label(vertex, b) +
-                (angle != nullptr
-                     ? ", not the angle " + angle->points[0].text + vertex + angle->points[2].text
-                     : ", and the step claims none")));
-        instance_claim(std::nullopt, "no angle at " + vertex + " is claimed");
+        claims.push_back(ResultMaker::claim(what, ClaimKind::hypothesis, s.rule.position,
+                                            Verdict::refuted,
+                                            finding(FindingKind::angle_not_enclosed, used)));
+        instance_claim(without_input(Outcome::no_angle, {vertex}));
         return;
       }
-      claims.push_back(ResultMaker::claim(
-          "the angle used is at " + vertex + ", opposite the side " + arc_label(a, b),
-          ClaimKind::hypothesis, s.rule.position, Verdict::proved,
-          "the claimed angle " + angle->points[0].text + vertex + angle->points[2].text +
-              " is enclosed by the sides " + arc_label(vertex, a) + " and " +
-              arc_label(vertex, b)));
+      claims.push_back(ResultMaker::claim(what, ClaimKind::hypothesis, s.rule.position,
+                                          Verdict::proved,
+                                          finding(FindingKind::angle_enclosed, used)));
       const ex angle_value =
           angle->kind == Claim::Kind::right_angle ? right_angle : angle->value->value;
       const auto s1 = side(vertex, a), s2 = side(vertex, b);
       if (!s1 || !s2) {
-        instance_claim(std::nullopt, missing(vertex, !s1 ? a : b));
+        instance_claim(without_input(Outcome::missing_side, {vertex, !s1 ? a : b}));
       } else {
-        instance_claim(sphere::law_of_cosines(*s1, *s2, angle_value),
-                       "cos a = cos b cos c + sin b sin c cos A with " + arc_label(vertex, a) +
-                           " = " + context_.show_angle(*s1) + ", " + arc_label(vertex, b) + " = " +
-                           context_.show_angle(*s2) + ", angle " +
-                           context_.show_angle(angle_value));
+        RuleInstance r = without_input(Outcome::differs, {vertex, a, b});
+        r.inputs = {*s1, *s2, angle_value};
+        r.expected = sphere::law_of_cosines(*s1, *s2, angle_value);
+        instance_claim(std::move(r));
       }
       return;
     }
@@ -161,47 +169,44 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
       const trig::IdentityVerdict v = context_.decide(det, 0);
       const std::string circle = a + ", " + b + " and " + vertex + " lie on one great circle";
       if (v.verdict() != Verdict::refuted && !states_great_circle(s, {a, b, vertex})) {
-        ClaimResult hypothesis = ResultMaker::claim(
-            circle, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
-            "that " + circle +
-                " is the rule's hypothesis but is not stated: add a pole claim whose equator "
-                "holds all three");
+        ClaimResult hypothesis =
+            ResultMaker::claim(circle, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
+                               finding(FindingKind::great_circle_unstated, {a, b, vertex}));
         if (v.proved()) {
           if (auto pole = pole_of(a, b, vertex)) {
-            ResultMaker::set_suggestion(hypothesis, "pole = \"" + *pole + "\", equator = [\"" + a +
-                                                        "\", \"" + b + "\", \"" + vertex + "\"]");
+            ResultMaker::set_suggestion(
+                hypothesis,
+                suggestion(Suggestion::Field::pole, std::nullopt, {*pole, a, b, vertex}));
           }
         }
         claims.push_back(std::move(hypothesis));
       } else {
-        claims.push_back(ResultMaker::claim(circle, ClaimKind::hypothesis, s.rule.position, v,
-                                            "det(" + a + ", " + b + ", " + vertex + ") = 0"));
+        Finding f = finding(FindingKind::great_circle, {a, b, vertex});
+        f.claimed = det;
+        claims.push_back(ResultMaker::claim(circle, ClaimKind::hypothesis, s.rule.position, v, f));
       }
       const bool sum = *rule == sphere::Rule::arc_sum;
       // sum: AB = AC + CB; difference: AB = AC - BC (B between A and C),
       // with the roles of A and B taken whichever way the claims allow.
-      std::optional<ex> expected;
+      std::optional<RuleInstance> applied;
       std::optional<ex> arc;  // AC + CB or AC - BC, for the betweenness
-      std::string how;
-      std::string order;
+      Betweenness order;
       for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, a}}) {
         const auto pc = side(p, vertex), qc = side(q, vertex);
         if (pc && qc) {
           arc = sum ? *pc + *qc : *pc - *qc;
-          expected = sum ? sphere::arc_sum(*pc, *qc) : sphere::arc_difference(*pc, *qc);
-          how = std::string(sum ? "arcs add: " : "arcs subtract: ") + arc_label(a, b) + " = " +
-                arc_label(p, vertex) + (sum ? " + " : " - ") + arc_label(q, vertex);
-          order = sum ? vertex + " lies between " + p + " and " + q
-                      : q + " lies between " + p + " and " + vertex;
-          if (expected->is_equal(s.instance.value)) break;
+          applied = without_input(Outcome::differs, {a, b, p, q, vertex});
+          applied->inputs = {*pc, *qc};
+          applied->expected = sum ? sphere::arc_sum(*pc, *qc) : sphere::arc_difference(*pc, *qc);
+          order = sum ? Betweenness{vertex, p, q} : Betweenness{q, p, vertex};
+          if (applied->expected->is_equal(s.instance.value)) break;
         }
       }
       if (arc) claims.push_back(betweenness(s, a, b, *arc, order, claims));
-      if (!expected) {
-        instance_claim(std::nullopt, "the step must claim the arcs " + arc_label(a, vertex) +
-                                         " and " + arc_label(b, vertex));
+      if (!applied) {
+        instance_claim(without_input(Outcome::missing_arcs, {a, b, vertex}));
       } else {
-        instance_claim(expected, how);
+        instance_claim(std::move(*applied));
       }
       return;
     }
@@ -248,19 +253,18 @@ std::optional<std::string> SphericalChecker::pole_of(const std::string& a, const
 // is then itself checked against the construction as a side.
 ClaimResult SphericalChecker::betweenness(const SphericalStep& s, const std::string& a,
                                           const std::string& b, const ex& arc,
-                                          const std::string& order,
+                                          const Betweenness& order,
                                           const std::vector<ClaimResult>& claims) const {
-  const std::string shown = context_.show_angle(arc);
+  const std::string what = order.middle + " lies between " + order.from + " and " + order.to;
   const Claim* claimed = find_arc(s, a, b);
   if (claimed == nullptr) {
-    ClaimResult c = ResultMaker::claim(
-        order, ClaimKind::hypothesis, s.rule.position, Verdict::unproved,
-        "that " + order + " is the rule's hypothesis but is not stated: claim the arc " +
-            arc_label(a, b) + " = " + shown);
-    if (arc_holds(a, b, arc)) {
-      ResultMaker::set_suggestion(c,
-                                  "arc = [\"" + a + "\", \"" + b + "\"], value = '" + shown + "'");
-    }
+    Finding f = finding(FindingKind::between_unstated, {a, b});
+    f.between = order;
+    f.given = arc;
+    ClaimResult c = ResultMaker::claim(what, ClaimKind::hypothesis, s.rule.position,
+                                       Verdict::unproved, std::move(f));
+    if (arc_holds(a, b, arc))
+      ResultMaker::set_suggestion(c, suggestion(Suggestion::Field::arc_with_value, arc, {a, b}));
     return c;
   }
   // Another value for AB is checked as a side on its own; it does not state
@@ -268,16 +272,18 @@ ClaimResult SphericalChecker::betweenness(const SphericalStep& s, const std::str
   // The claimed value is the user's: expand it within the bound.
   const auto difference = expr::bounded_expand(claimed->value->value - arc);
   const bool same = difference && difference->is_zero();
-  ClaimResult c = ResultMaker::claim(
-      order, ClaimKind::hypothesis, claimed->position, same ? Verdict::proved : Verdict::unproved,
-      same ? "the step claims the arc " + arc_label(a, b) + " = " + shown
-           : "the step claims the arc " + arc_label(a, b) + " = " +
-                 context_.show_angle(claimed->value->value) + ", not " + shown);
+  Finding f = finding(FindingKind::between_claimed, {a, b});
+  f.between = order;
+  f.claimed = claimed->value->value;
+  f.given = arc;
+  ClaimResult c = ResultMaker::claim(what, ClaimKind::hypothesis, claimed->position,
+                                     same ? Verdict::proved : Verdict::unproved, std::move(f));
   // A wrong value of AB fails as a side; the order then follows from it.
-  for (const auto& side : claims) {
+  for (std::size_t i = 0; i < claims.size(); ++i) {
+    const ClaimResult& side = claims[i];
     if (!same && side.kind() == ClaimKind::side && side.position() == claimed->position &&
         side.verdict() != Verdict::proved) {
-      ResultMaker::set_consequence(c, side.what());
+      ResultMaker::set_consequence(c, i);
     }
   }
   return c;

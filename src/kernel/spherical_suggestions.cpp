@@ -6,6 +6,7 @@
 #include <set>
 
 #include "kernel/corrections.hpp"
+#include "kernel/result_maker.hpp"
 #include "kernel/spherical.hpp"
 #include "sphere/rules.hpp"
 #include "trig/budget.hpp"
@@ -18,12 +19,6 @@ namespace {
 using derivation::Claim;
 using derivation::SphericalStep;
 using GiNaC::ex;
-
-std::string quoted_list(const std::vector<std::string>& labels) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < labels.size(); ++i) out += (i ? ", \"" : "\"") + labels[i] + "\"";
-  return out + "]";
-}
 
 // The step's points: its triangle's and its claims', in order of appearance.
 std::vector<std::string> step_points(const SphericalStep& s) {
@@ -49,25 +44,25 @@ std::vector<GiNaC::symbol> SphericalChecker::angle_symbols() const {
 
 bool SphericalChecker::arc_holds(const std::string& a, const std::string& b,
                                  const ex& value) const {
-  return check_range(value, "", context_.box(), false).verdict == Verdict::proved &&
+  return check_range(value, context_.box(), false).verdict == Verdict::proved &&
          context_.decide(GiNaC::cos(value), dot(a, b)).proved();
 }
 
 bool SphericalChecker::angle_holds(const SphericalStep& s, const std::string& a,
                                    const std::string& vertex, const std::string& b,
                                    const ex& value) const {
-  if (check_range(value, "", context_.box(), false).verdict != Verdict::proved) return false;
+  if (check_range(value, context_.box(), false).verdict != Verdict::proved) return false;
   // As check_angle decides it (angle_from_points): only a proof counts.
   return angle_from_points(a, vertex, b, value, "", ClaimKind::angle, {1, 1}, s).verdict() ==
          Verdict::proved;
 }
 
-std::optional<std::string> SphericalChecker::suggest_arc(const SphericalStep& s,
-                                                         const Claim& c) const {
+std::optional<Suggestion> SphericalChecker::suggest_arc(const SphericalStep& s,
+                                                        const Claim& c) const {
   const std::string& a = c.points[0].text;
   const std::string& b = c.points[1].text;
   for (const ex& candidate : value_slips(c.value->value, angle_symbols())) {
-    if (arc_holds(a, b, candidate)) return context_.show_angle(candidate);
+    if (arc_holds(a, b, candidate)) return suggestion(Suggestion::Field::angle_value, candidate);
   }
   // The value is right, but for another side: the vertices are swapped.
   // Sides sharing an end with the claimed one first.
@@ -80,24 +75,25 @@ std::optional<std::string> SphericalChecker::suggest_arc(const SphericalStep& s,
         if ((p == a && q == b) || (p == b && q == a)) continue;
         const bool shares = p == a || p == b || q == a || q == b;
         if (shares != (shared == 1)) continue;
-        if (arc_holds(p, q, c.value->value)) return "arc = " + quoted_list({p, q});
+        if (arc_holds(p, q, c.value->value))
+          return suggestion(Suggestion::Field::arc, std::nullopt, {p, q});
       }
     }
   }
   return std::nullopt;
 }
 
-std::optional<std::string> SphericalChecker::suggest_angle(const SphericalStep& s,
-                                                           const Claim& c) const {
+std::optional<Suggestion> SphericalChecker::suggest_angle(const SphericalStep& s,
+                                                          const Claim& c) const {
   for (const ex& candidate : value_slips(c.value->value, angle_symbols())) {
     if (angle_holds(s, c.points[0].text, c.points[1].text, c.points[2].text, candidate))
-      return context_.show_angle(candidate);
+      return suggestion(Suggestion::Field::angle_value, candidate);
   }
   return std::nullopt;
 }
 
-std::optional<std::string> SphericalChecker::suggest_right_angle(const SphericalStep& s,
-                                                                 const Claim& c) const {
+std::optional<Suggestion> SphericalChecker::suggest_right_angle(const SphericalStep& s,
+                                                                const Claim& c) const {
   // The right angle is at another vertex of the triangle.
   for (const auto& v : s.triangle) {
     if (v.text == c.points[1].text) continue;
@@ -107,20 +103,23 @@ std::optional<std::string> SphericalChecker::suggest_right_angle(const Spherical
     if (others.size() != 2) continue;
     if (context_.decide(dot(others[0], others[1]), dot(v.text, others[0]) * dot(v.text, others[1]))
             .proved())
-      return "right-angle = " + quoted_list({others[0], v.text, others[1]});
+      return suggestion(Suggestion::Field::right_angle, std::nullopt,
+                        {others[0], v.text, others[1]});
   }
   return std::nullopt;
 }
 
-std::optional<std::string> SphericalChecker::suggest_result(const SphericalStep& s) const {
+std::optional<Suggestion> SphericalChecker::suggest_result(const SphericalStep& s) const {
   for (const ex& candidate : sign_slips(s.result.value)) {
-    if (context_.decide(s.instance.value, candidate).proved()) return context_.show(candidate);
+    if (context_.decide(s.instance.value, candidate).proved())
+      return suggestion(Suggestion::Field::expression, candidate);
   }
   // Otherwise what the instance simplifies to, in the kernel's normal form.
   try {
     trig::Budget budget = context_.budget();
     const ex normal = trig::simplify(s.instance.value, budget);
-    if (context_.decide(s.instance.value, normal).proved()) return context_.show(normal);
+    if (context_.decide(s.instance.value, normal).proved())
+      return suggestion(Suggestion::Field::expression, normal);
   } catch (const trig::OutsideFragment&) {
     // Outside the fragment: no suggestion.
   } catch (const trig::BudgetExceeded&) {
@@ -129,10 +128,9 @@ std::optional<std::string> SphericalChecker::suggest_result(const SphericalStep&
   return std::nullopt;
 }
 
-std::optional<std::string> SphericalChecker::suggest_rule(const SphericalStep& s,
-                                                          const std::string& a,
-                                                          const std::string& b,
-                                                          const std::string& vertex) const {
+std::optional<Suggestion> SphericalChecker::suggest_rule(const SphericalStep& s,
+                                                         const std::string& a, const std::string& b,
+                                                         const std::string& vertex) const {
   // A right-triangle step whose triangle has no right angle: if the instance
   // is the law of cosines applied to the claims, that is the rule.
   const Claim* angle = find_angle(s, vertex, a, b);
@@ -142,7 +140,7 @@ std::optional<std::string> SphericalChecker::suggest_rule(const SphericalStep& s
     return std::nullopt;
   const ex expected = sphere::law_of_cosines(*s1, *s2, angle->value->value);
   if (context_.decide(s.instance.value, expected).proved())
-    return std::string("rule = \"law-of-cosines\"");
+    return suggestion(Suggestion::Field::rule, std::nullopt, {}, "law-of-cosines");
   return std::nullopt;
 }
 

@@ -84,7 +84,8 @@ CheckedDerivation check_substitution(const Context& context,
           "plane analytic geometry gives " + name.text + " = " +
               context.show(expr::expand_or_keep(expected)));
       if (claim.verdict() != Verdict::proved) {
-        ResultMaker::set_suggestion(claim, context.show(expr::expand_or_keep(expected)));
+        ResultMaker::set_suggestion(
+            claim, suggestion(Suggestion::Field::expression, expr::expand_or_keep(expected)));
       }
       setup.push_back(std::move(claim));
     }

@@ -4,6 +4,7 @@ find_package(tinyxml2 REQUIRED)
 
 add_library(dc_report STATIC
   claim_text.cpp
+  claim_message.cpp
   verification_report.cpp
   xml_text.cpp
   text_writer.cpp

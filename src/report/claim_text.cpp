@@ -41,9 +41,10 @@ std::string location(const std::string& file, const derivation::SourcePosition& 
 }
 
 std::string what_and_message(const kernel::ClaimResult& claim) {
-  if (claim.what().empty()) return claim.message();
-  if (claim.message().empty()) return claim.what();
-  return claim.what() + ": " + claim.message();
+  const std::string message = claim_message(claim);
+  if (claim.what().empty()) return message;
+  if (message.empty()) return claim.what();
+  return claim.what() + ": " + message;
 }
 
 std::string claim_line(const std::string& file, const kernel::ClaimResult& claim) {
@@ -65,16 +66,17 @@ std::string counterexample_text(const trig::Counterexample& counterexample) {
   return text;
 }
 
-std::vector<std::string> claim_details(const kernel::ClaimResult& claim) {
+std::vector<std::string> claim_details(const kernel::ClaimResult& claim,
+                                       const std::vector<kernel::ClaimResult>& siblings) {
   std::vector<std::string> details;
   if (claim.consequence_of()) {
-    details.push_back("follows from the failing claim: " + *claim.consequence_of());
+    details.push_back("follows from the failing claim: " + consequence_text(claim, siblings));
     return details;  // the cause carries the counterexample and the fix
   }
   if (claim.counterexample()) {
     details.push_back("counterexample: " + counterexample_text(*claim.counterexample()));
   }
-  if (claim.suggestion()) details.push_back("suggestion: " + *claim.suggestion());
+  if (claim.suggestion()) details.push_back("suggestion: " + suggestion_text(claim));
   return details;
 }
 

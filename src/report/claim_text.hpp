@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kernel/results.hpp"
+#include "report/claim_message.hpp"
 
 namespace dc::report {
 
@@ -29,8 +30,10 @@ namespace dc::report {
 [[nodiscard]] std::string counterexample_text(const trig::Counterexample& counterexample);
 
 /// The claim's details after its line: "counterexample: …" and
-/// "suggestion: …", each when present.
-[[nodiscard]] std::vector<std::string> claim_details(const kernel::ClaimResult& claim);
+/// "suggestion: …", each when present; for a consequence, the failing claim
+/// among `siblings` (the claims of its step, or of the setup) it follows from.
+[[nodiscard]] std::vector<std::string> claim_details(
+    const kernel::ClaimResult& claim, const std::vector<kernel::ClaimResult>& siblings);
 
 /// The claims that are not PROVED, in order.
 [[nodiscard]] std::vector<const kernel::ClaimResult*> failing_claims(

@@ -76,12 +76,12 @@ std::vector<Paragraph> failure_details(const StepResult& step, const std::string
     if (c.verdict() == Verdict::proved) continue;
     Paragraph p{verdict_span(c.verdict()),
                 text(" " + c.what() + " (" + file + ":" + std::to_string(c.position().line) + ":" +
-                     std::to_string(c.position().column) + "): " + c.message())};
+                     std::to_string(c.position().column) + "): " + claim_message(c))};
     if (c.counterexample())
       p.push_back(text("; counterexample: " + counterexample_text(*c.counterexample())));
     if (c.suggestion()) {
       p.push_back(text("; suggestion: "));
-      p.push_back(code(*c.suggestion()));
+      p.push_back(code(suggestion_text(c)));
     }
     items.push_back(std::move(p));
   }

@@ -117,8 +117,8 @@ std::string explain_step(const kernel::CheckedDerivation& checked, std::size_t i
     out += "  " + claim_words(c, d) + "\n      because " + c.why + "\n";
     if (result) {
       out += "      checked: " + std::string(trig::to_string(result->verdict())) + " - " +
-             result->message() + "\n";
-      for (const auto& detail : claim_details(*result)) out += "      " + detail + "\n";
+             claim_message(*result) + "\n";
+      for (const auto& detail : claim_details(*result, r.claims())) out += "      " + detail + "\n";
     }
   }
   out += "\n";
@@ -143,8 +143,8 @@ std::string explain_step(const kernel::CheckedDerivation& checked, std::size_t i
       continue;
     out += "  " + std::string(trig::to_string(c.verdict())) + ": " + c.what() + "\n";
     if (c.verdict() != kernel::Verdict::proved) {
-      out += "      " + location(file, c.position()) + ": " + c.message() + "\n";
-      for (const auto& detail : claim_details(c)) out += "      " + detail + "\n";
+      out += "      " + location(file, c.position()) + ": " + claim_message(c) + "\n";
+      for (const auto& detail : claim_details(c, r.claims())) out += "      " + detail + "\n";
     }
   }
   out += "\nVerdict: " + std::string(trig::to_string(r.verdict())) + " (" +

@@ -70,9 +70,10 @@ void diagnostic_commands(std::ostream& out, const diag::Diagnostic& d) {
 
 // The message of a claim's annotation: its statement and reason, then the
 // counterexample and suggestion on lines of their own.
-std::string claim_message(const kernel::ClaimResult& claim) {
+std::string annotation_text(const kernel::ClaimResult& claim,
+                            const std::vector<kernel::ClaimResult>& siblings) {
   std::string text = what_and_message(claim);
-  for (const auto& d : claim_details(claim)) text += "\n" + d;
+  for (const auto& d : claim_details(claim, siblings)) text += "\n" + d;
   return text;
 }
 
@@ -80,7 +81,8 @@ void claim_commands(std::ostream& out, const std::string& file, const std::strin
                     const std::vector<kernel::ClaimResult>& claims) {
   for (const auto* c : failing_claims(claims)) {
     error_command(out, file, c->position().line, c->position().column,
-                  std::string(trig::to_string(c->verdict())) + " " + label, claim_message(*c));
+                  std::string(trig::to_string(c->verdict())) + " " + label,
+                  annotation_text(*c, claims));
   }
 }
 
@@ -102,7 +104,7 @@ void write_github(std::ostream& out, const VerificationReport& report) {
     for (const auto& c : report.comparisons) {
       const auto& claim = c.claim();
       if (claim.verdict() == kernel::Verdict::proved) continue;
-      std::string message = claim_message(claim);
+      std::string message = annotation_text(claim, {});
       for (const auto& [method, value] : c.values()) message += "\n" + method + ": " + value;
       error_command(out, file, 1, 1,
                     std::string(trig::to_string(claim.verdict())) + " comparison " + c.entry(),

@@ -17,21 +17,21 @@ Json position(const derivation::SourcePosition& p) {
   return Json{{"line", p.line}, {"column", p.column}};
 }
 
-Json claim_json(const kernel::ClaimResult& c) {
+Json claim_json(const kernel::ClaimResult& c, const std::vector<kernel::ClaimResult>& siblings) {
   Json j{{"what", c.what()},
          {"verdict", trig::to_string(c.verdict())},
-         {"message", c.message()},
+         {"message", claim_message(c)},
          {"kind", kind_name(c.kind())},
          {"position", position(c.position())}};
   if (c.counterexample()) j["counterexample"] = counterexample_json(*c.counterexample());
-  if (c.suggestion()) j["suggestion"] = *c.suggestion();
-  if (c.consequence_of()) j["consequence_of"] = *c.consequence_of();
+  if (c.suggestion()) j["suggestion"] = suggestion_text(c);
+  if (c.consequence_of()) j["consequence_of"] = consequence_text(c, siblings);
   return j;
 }
 
 Json claims_json(const std::vector<kernel::ClaimResult>& claims) {
   Json list = Json::array();
-  for (const auto& c : claims) list.push_back(claim_json(c));
+  for (const auto& c : claims) list.push_back(claim_json(c, claims));
   return list;
 }
 
@@ -69,7 +69,7 @@ Json comparison_json(const kernel::Comparison& c) {
   Json j{{"entry", c.entry()},
          {"matrix", c.matrix()},
          {"verdict", trig::to_string(c.claim().verdict())},
-         {"message", c.claim().message()},
+         {"message", claim_message(c.claim())},
          {"values", values}};
   if (const auto& ce = c.claim().counterexample()) j["counterexample"] = counterexample_json(*ce);
   return j;

@@ -35,11 +35,12 @@ void property(XMLPrinter& xml, const char* name, const std::string& value) {
 }
 
 std::string failure_text(const std::string& file,
-                         const std::vector<const kernel::ClaimResult*>& failing) {
+                         const std::vector<const kernel::ClaimResult*>& failing,
+                         const std::vector<kernel::ClaimResult>& claims) {
   std::string text;
   for (const auto* c : failing) {
     text += claim_line(file, *c) + "\n";
-    for (const auto& d : claim_details(*c)) text += "  " + d + "\n";
+    for (const auto& d : claim_details(*c, claims)) text += "  " + d + "\n";
   }
   return text;
 }
@@ -58,7 +59,7 @@ void test_case(XMLPrinter& xml, const std::string& classname, const std::string&
     attribute(xml, "message",
               failing.empty() ? std::string(trig::to_string(verdict))
                               : what_and_message(*failing.front()));
-    xml.PushText(xml_safe(failure_text(file, failing)).c_str());
+    xml.PushText(xml_safe(failure_text(file, failing, claims)).c_str());
     xml.CloseElement();
   }
   xml.CloseElement();

@@ -79,9 +79,10 @@ Json diagnostic_json(const diag::Diagnostic& d) {
   return result;
 }
 
-std::string claim_message(const std::string& context, const kernel::ClaimResult& claim) {
+std::string annotation_text(const std::string& context, const kernel::ClaimResult& claim,
+                            const std::vector<kernel::ClaimResult>& siblings) {
   std::string text = context + ": " + what_and_message(claim);
-  for (const auto& d : claim_details(claim)) text += "\n" + d;
+  for (const auto& d : claim_details(claim, siblings)) text += "\n" + d;
   return text;
 }
 
@@ -90,7 +91,8 @@ void add_claims(Json& results, const std::string& file, const std::string& conte
   for (const auto* c : failing_claims(claims)) {
     const std::string rule = c->verdict() == kernel::Verdict::refuted ? "refuted" : "unproved";
     Json locations = Json::array({location_json(file, c->position().line, c->position().column)});
-    results.push_back(result_json(rule, claim_message(context, *c), std::move(locations)));
+    results.push_back(
+        result_json(rule, annotation_text(context, *c, claims), std::move(locations)));
   }
 }
 
@@ -107,7 +109,7 @@ Json results_json(const VerificationReport& report) {
       // Comparisons have no place in a file; the first file's 1:1 stands for them.
       const std::string& file = report.files.front().path;
       for (const auto* claim : failing_claims(claims)) {
-        std::string text = claim_message("comparison " + c.entry(), *claim);
+        std::string text = annotation_text("comparison " + c.entry(), *claim, {});
         for (const auto& [method, value] : c.values()) text += "\n" + method + ": " + value;
         const std::string rule =
             claim->verdict() == kernel::Verdict::refuted ? "refuted" : "unproved";

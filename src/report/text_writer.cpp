@@ -18,9 +18,10 @@ std::string padded(const std::string& text, std::size_t width) {
 }
 
 void write_claim(std::ostream& out, const std::string& prefix, const std::string& file,
-                 const kernel::ClaimResult& claim) {
+                 const kernel::ClaimResult& claim,
+                 const std::vector<kernel::ClaimResult>& siblings) {
   out << prefix << claim_line(file, claim) << '\n';
-  for (const auto& d : claim_details(claim)) out << detail_indent << d << '\n';
+  for (const auto& d : claim_details(claim, siblings)) out << detail_indent << d << '\n';
 }
 
 bool shown(const kernel::ClaimResult& claim, const TextOptions& options) {
@@ -40,7 +41,7 @@ void write_steps(std::ostream& out, const CheckedFile& file, const TextOptions& 
         << "  " << padded(trig::to_string(s.verdict()), verdict_width) << "  " << s.result()
         << '\n';
     for (const auto& c : s.claims()) {
-      if (shown(c, options)) write_claim(out, claim_indent, file.path, c);
+      if (shown(c, options)) write_claim(out, claim_indent, file.path, c, s.claims());
     }
   }
 }
@@ -50,7 +51,7 @@ void write_derivation(std::ostream& out, const CheckedFile& file, const TextOpti
   out << file.path << ": " << model.title << " (" << derivation::to_string(model.method)
       << "): " << trig::to_string(file.derivation.verdict()) << '\n';
   for (const auto& c : file.derivation.setup()) {
-    if (shown(c, options)) write_claim(out, "  setup: ", file.path, c);
+    if (shown(c, options)) write_claim(out, "  setup: ", file.path, c, file.derivation.setup());
   }
   write_steps(out, file, options);
 }
@@ -96,7 +97,7 @@ void write_comparisons(std::ostream& out, const VerificationReport& report,
     out << "comparison " << c.entry() << ": " << trig::to_string(claim.verdict()) << ": "
         << what_and_message(claim) << '\n';
     for (const auto& [method, value] : c.values()) out << "    " << method << ": " << value << '\n';
-    for (const auto& d : claim_details(claim)) out << "    " << d << '\n';
+    for (const auto& d : claim_details(claim, {})) out << "    " << d << '\n';
   }
   for (const auto& [matrix, group] : groups)
     write_agreement(out, group, groups.size() > 1 ? matrix : "");

@@ -15,6 +15,7 @@
 #include <ginac/ginac.h>
 
 #include "derivation/model.hpp"
+#include "kernel/results.hpp"
 #include "trig/verdict.hpp"
 
 namespace dc::kernel::detail {
@@ -37,16 +38,12 @@ struct AngleBox {
 
 struct RangeCheck {
   trig::Verdict verdict = trig::Verdict::unproved;
-  std::string message;
+  RangeFacts facts;
   std::optional<trig::Counterexample> witness;  ///< a point inside the domain where it fails
 };
 
 /// Is `value` in [0, pi] (strict: (0, pi)) at every point of the open box?
 /// UNPROVED when `value` is not linear in the angles.
-[[nodiscard]] RangeCheck check_range(const GiNaC::ex& value, const std::string& shown,
-                                     const AngleBox& box, bool strict);
-
-/// "90" for 1/2 (a multiple of pi), "22.5", "180/7".
-[[nodiscard]] std::string degrees_text(const cln::cl_RA& pi_multiple);
+[[nodiscard]] RangeCheck check_range(const GiNaC::ex& value, const AngleBox& box, bool strict);
 
 }  // namespace dc::kernel::detail

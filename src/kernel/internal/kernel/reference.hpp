@@ -20,7 +20,9 @@ namespace dc::kernel::detail {
 struct ReferenceMatrix {
   std::optional<methods::Matrix3> matrix;
   std::string description;  ///< e.g. "xyz intrinsic, passive, in omega, phi, kappa"
-  std::string missing;      ///< why there is none
+  /// Why there is none: the reference_missing finding (its label empty
+  /// when the derivation declares no convention).
+  Finding missing;
 };
 
 /// Computes the reference matrix; on failure adds an UNPROVED setup claim.

@@ -18,16 +18,25 @@ namespace dc::kernel::detail {
 
 class ResultMaker {
  public:
+  /// A claim whose one finding is `finding` (its verdict set to `verdict`).
   static ClaimResult claim(std::string what, ClaimKind kind, derivation::SourcePosition position,
-                           Verdict verdict, std::string message,
+                           Verdict verdict, Finding finding,
                            std::optional<trig::Counterexample> counterexample = std::nullopt,
-                           std::optional<std::string> suggestion = std::nullopt);
+                           std::optional<Suggestion> suggestion = std::nullopt);
   /// A claim decided by the identity decider, with its verdict, reason and
-  /// counterexample carried over.
+  /// counterexample carried over into `finding`.
   static ClaimResult claim(std::string what, ClaimKind kind, derivation::SourcePosition position,
-                           const trig::IdentityVerdict& verdict, const std::string& context = {});
-  static void set_suggestion(ClaimResult& claim, std::string suggestion);
-  static void set_consequence(ClaimResult& claim, std::string cause);
+                           const trig::IdentityVerdict& verdict, Finding finding);
+  /// The same for the claims not yet structured: `note` is their wording.
+  static ClaimResult claim(std::string what, ClaimKind kind, derivation::SourcePosition position,
+                           Verdict verdict, std::string note,
+                           std::optional<trig::Counterexample> counterexample = std::nullopt,
+                           std::optional<Suggestion> suggestion = std::nullopt);
+  static ClaimResult claim(std::string what, ClaimKind kind, derivation::SourcePosition position,
+                           const trig::IdentityVerdict& verdict, const std::string& note = {});
+  static void set_suggestion(ClaimResult& claim, Suggestion suggestion);
+  /// `cause` is the index of the failing claim in the step's claims.
+  static void set_consequence(ClaimResult& claim, std::size_t cause);
   /// The claim's verdict becomes REFUTED/UNPROVED combined with another
   /// check's (e.g. a side whose cosine is right but whose range is wrong).
   static void combine(ClaimResult& claim, const ClaimResult& other);
@@ -65,7 +74,28 @@ class ResultMaker {
 
   static Comparison comparison(std::string entry, std::string matrix,
                                std::vector<std::pair<std::string, std::string>> values,
-                               ClaimResult claim);
+                               ClaimResult claim, std::shared_ptr<const expr::SymbolTable> symbols);
 };
+
+/// A finding of `kind` about `points`, its other fields empty.
+[[nodiscard]] inline Finding finding(FindingKind kind, std::vector<std::string> points = {}) {
+  Finding f;
+  f.kind = kind;
+  f.points = std::move(points);
+  return f;
+}
+
+/// A suggestion of `field`, proved unless said otherwise.
+[[nodiscard]] inline Suggestion suggestion(Suggestion::Field field,
+                                           std::optional<GiNaC::ex> value = std::nullopt,
+                                           std::vector<std::string> points = {},
+                                           std::string name = {}) {
+  Suggestion s;
+  s.field = field;
+  s.value = std::move(value);
+  s.points = std::move(points);
+  s.name = std::move(name);
+  return s;
+}
 
 }  // namespace dc::kernel::detail

@@ -46,7 +46,7 @@ class SphericalChecker {
   [[nodiscard]] StepResult check_claims(const derivation::SphericalStep& s,
                                         std::optional<ClaimResult> structure) const;
   [[nodiscard]] GiNaC::ex dot(const std::string& a, const std::string& b) const;
-  [[nodiscard]] std::string simplified(const GiNaC::ex& e) const;
+  [[nodiscard]] GiNaC::ex simplified(const GiNaC::ex& e) const;
   [[nodiscard]] const derivation::Claim* find_arc(const derivation::SphericalStep& s,
                                                   const std::string& a, const std::string& b) const;
   [[nodiscard]] const derivation::Claim* find_angle(const derivation::SphericalStep& s,
@@ -78,7 +78,7 @@ class SphericalChecker {
                                                    const std::string& c) const;
   [[nodiscard]] ClaimResult betweenness(const derivation::SphericalStep& s, const std::string& a,
                                         const std::string& b, const GiNaC::ex& arc,
-                                        const std::string& order,
+                                        const Betweenness& order,
                                         const std::vector<ClaimResult>& claims) const;
   // The rule's hypotheses and its instance (spherical_rules.cpp).
   void check_rule(const derivation::SphericalStep& s, const std::string& a, const std::string& b,
@@ -91,16 +91,16 @@ class SphericalChecker {
   [[nodiscard]] bool angle_holds(const derivation::SphericalStep& s, const std::string& a,
                                  const std::string& vertex, const std::string& b,
                                  const GiNaC::ex& value) const;
-  [[nodiscard]] std::optional<std::string> suggest_arc(const derivation::SphericalStep& s,
-                                                       const derivation::Claim& c) const;
-  [[nodiscard]] std::optional<std::string> suggest_angle(const derivation::SphericalStep& s,
-                                                         const derivation::Claim& c) const;
-  [[nodiscard]] std::optional<std::string> suggest_right_angle(const derivation::SphericalStep& s,
-                                                               const derivation::Claim& c) const;
-  [[nodiscard]] std::optional<std::string> suggest_result(const derivation::SphericalStep& s) const;
-  [[nodiscard]] std::optional<std::string> suggest_rule(const derivation::SphericalStep& s,
-                                                        const std::string& a, const std::string& b,
-                                                        const std::string& vertex) const;
+  [[nodiscard]] std::optional<Suggestion> suggest_arc(const derivation::SphericalStep& s,
+                                                      const derivation::Claim& c) const;
+  [[nodiscard]] std::optional<Suggestion> suggest_angle(const derivation::SphericalStep& s,
+                                                        const derivation::Claim& c) const;
+  [[nodiscard]] std::optional<Suggestion> suggest_right_angle(const derivation::SphericalStep& s,
+                                                              const derivation::Claim& c) const;
+  [[nodiscard]] std::optional<Suggestion> suggest_result(const derivation::SphericalStep& s) const;
+  [[nodiscard]] std::optional<Suggestion> suggest_rule(const derivation::SphericalStep& s,
+                                                       const std::string& a, const std::string& b,
+                                                       const std::string& vertex) const;
   [[nodiscard]] std::optional<std::string> suggest_target(const derivation::SphericalStep& s) const;
   [[nodiscard]] std::vector<GiNaC::symbol> angle_symbols() const;
 

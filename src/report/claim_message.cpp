@@ -1,0 +1,257 @@
+#include "report/claim_message.hpp"
+
+#include "expr/printer.hpp"
+#include "kernel/degrees.hpp"
+
+namespace dc::report {
+namespace {
+
+using kernel::Finding;
+using kernel::FindingKind;
+using kernel::RuleInstance;
+using kernel::Suggestion;
+
+// Expressions in the expression syntax, with the claim's symbols.
+class Printer {
+ public:
+  explicit Printer(const expr::SymbolTable* symbols) : symbols_(symbols) {}
+  [[nodiscard]] std::string show(const GiNaC::ex& e) const {
+    return symbols_ != nullptr ? expr::print(e, *symbols_) : expr::describe(e);
+  }
+  /// An angle, with multiples of pi in degrees: "90deg - phi".
+  [[nodiscard]] std::string angle(const GiNaC::ex& e) const {
+    if (symbols_ == nullptr) return expr::describe(e);
+    expr::PrintOptions options;
+    options.as_angle = true;
+    return expr::print(e, *symbols_, options);
+  }
+
+ private:
+  const expr::SymbolTable* symbols_;
+};
+
+std::string arc(const std::string& a, const std::string& b) { return a + b; }
+
+std::string quoted_list(const std::vector<std::string>& labels) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < labels.size(); ++i) out += (i ? ", \"" : "\"") + labels[i] + "\"";
+  return out + "]";
+}
+
+// "the construction's cos AB - cos CA cos CB": the numerator of the angle C.
+std::string angle_numerator(const std::vector<std::string>& p) {
+  return "the construction's cos " + arc(p[0], p[2]) + " - cos " + arc(p[1], p[0]) + " cos " +
+         arc(p[1], p[2]);
+}
+
+std::string range_text(const Finding& f, const Printer& print) {
+  const std::string shown = print.angle(*f.claimed);
+  const kernel::RangeFacts& r = *f.range;
+  if (!r.linear) return shown + " is not linear in the angles, so its range is not checked";
+  const std::string interval = r.strict ? "(0°, 180°)" : "[0°, 180°]";
+  const bool constant = r.low == r.high;
+  const std::string low = kernel::degrees_text(r.low) + "°";
+  const std::string takes = constant ? shown + " is " + low
+                                     : shown + " ranges over (" + low + ", " +
+                                           kernel::degrees_text(r.high) + "°) in the domain";
+  return takes + (f.verdict == kernel::Verdict::proved ? ", inside " : ", not inside ") + interval;
+}
+
+std::string instance_text(const RuleInstance& r, const Printer& print) {
+  const auto& p = r.points;
+  using Outcome = RuleInstance::Outcome;
+  switch (r.outcome) {
+    case Outcome::missing_side:
+      return "the step does not claim the side " + arc(p[0], p[1]) + " the rule needs";
+    case Outcome::no_angle:
+      return "no angle at " + p[0] + " is claimed";
+    case Outcome::missing_arcs:
+      return "the step must claim the arcs " + arc(p[0], p[2]) + " and " + arc(p[1], p[2]);
+    default:
+      break;
+  }
+  std::string how;
+  switch (r.rule) {
+    case sphere::Rule::right_triangle:
+      how = "cos c = cos a cos b with legs " + arc(p[0], p[1]) + " = " + print.angle(r.inputs[0]) +
+            ", " + arc(p[0], p[2]) + " = " + print.angle(r.inputs[1]);
+      break;
+    case sphere::Rule::law_of_cosines:
+      how = "cos a = cos b cos c + sin b sin c cos A with " + arc(p[0], p[1]) + " = " +
+            print.angle(r.inputs[0]) + ", " + arc(p[0], p[2]) + " = " + print.angle(r.inputs[1]) +
+            ", angle " + print.angle(r.inputs[2]);
+      break;
+    case sphere::Rule::arc_sum:
+    case sphere::Rule::arc_difference: {
+      const bool sum = r.rule == sphere::Rule::arc_sum;
+      how = std::string(sum ? "arcs add: " : "arcs subtract: ") + arc(p[0], p[1]) + " = " +
+            arc(p[2], p[4]) + (sum ? " + " : " - ") + arc(p[3], p[4]);
+      break;
+    }
+  }
+  how += " gives " + print.show(*r.expected);
+  if (r.outcome == Outcome::equal_in_value)
+    how += ", equal in value to the instance written but not the same formula";
+  if (r.outcome == Outcome::differs) how += ", not the instance written";
+  return how;
+}
+
+// The finding's own words, before the decider's account.
+std::string body(const Finding& f, const Printer& print) {
+  const auto& p = f.points;
+  switch (f.kind) {
+    case FindingKind::note:
+      return f.note;
+    case FindingKind::construction_built:
+      return "every point built exactly as a unit vector by rotations (Rodrigues' formula)";
+    case FindingKind::construction_failed:
+      return "the construction could not be built: " + f.detail;
+    case FindingKind::construction_missing:
+      return "the construction was not built";
+    case FindingKind::domain_invalid:
+      return f.detail;
+    case FindingKind::side_cosine:
+      // What the claim gives, and what the geometry does.
+      if (f.normal_form) {
+        return "cos(" + print.angle(*f.claimed) + ") = " + print.show(*f.normal_form) +
+               ", but the construction gives cos " + arc(p[0], p[1]) + " = " + print.show(*f.given);
+      }
+      return "cos(" + print.angle(*f.claimed) + ") against the construction's cos " +
+             arc(p[0], p[1]) + " = " + print.show(*f.given);
+    case FindingKind::range:
+      return range_text(f, print);
+    case FindingKind::right_angle:
+      return p[0] + p[1] + p[2] + " is right when " + arc(p[0], p[2]) + " has cosine cos " +
+             arc(p[1], p[0]) + " cos " + arc(p[1], p[2]);
+    case FindingKind::angle_is_right:
+      return "a right angle at " + p[1] + ": " + angle_numerator(p) + " must be 0";
+    case FindingKind::angle_with_sides:
+      return "cos(" + print.angle(*f.claimed) + ") sin " + arc(p[1], p[0]) + " sin " +
+             arc(p[1], p[2]) + " against " + angle_numerator(p);
+    case FindingKind::angle_squares:
+      return "cos^2(" + print.angle(*f.claimed) + ") sin^2 " + arc(p[1], p[0]) + " sin^2 " +
+             arc(p[1], p[2]) + " against the square of " + angle_numerator(p);
+    case FindingKind::angle_or_supplement:
+      return "the construction gives the angle as " + print.angle(*f.claimed) +
+             " or its supplement; claim the sides " + arc(p[1], p[0]) + " and " + arc(p[1], p[2]) +
+             " to tell which";
+    case FindingKind::angle_undecided:
+      return "the angle could not be decided without the sides " + arc(p[1], p[0]) + " and " +
+             arc(p[1], p[2]) + ": " + f.detail;
+    case FindingKind::pole:
+      return "each point is 90° from " + p[0];
+    case FindingKind::pole_point:
+      return "cos " + arc(p[0], p[1]) + " = 0";
+    case FindingKind::target_arc:
+      return f.label + " is the cosine of the arc from " + p[2] + " to " + p[3] +
+             (f.verdict == kernel::Verdict::proved ? "" : ", not " + arc(p[0], p[1]));
+    case FindingKind::triangle_side:
+      return p.empty() ? "the triangle must have both ends of the arc as vertices"
+                       : "the third vertex is " + p[0];
+    case FindingKind::identity:
+      return "";
+    case FindingKind::construction_gives:
+      return "the construction gives " + print.show(*f.given);
+    case FindingKind::reference_gives:
+      return "the product of elementary rotations (" + f.label + ") gives " + print.show(*f.given);
+    case FindingKind::reference_missing:
+      return f.label.empty()
+                 ? "the derivation declares no reference convention"
+                 : "the reference matrix (" + f.label + ") could not be computed: " + f.detail;
+    case FindingKind::rule_unknown:
+      return "unknown rule";
+    case FindingKind::right_triangle:
+      return "cos " + arc(p[0], p[1]) + " = cos " + arc(p[2], p[0]) + " cos " + arc(p[2], p[1]) +
+             " in the construction";
+    case FindingKind::right_angle_unstated:
+      return "the right angle at " + p[0] +
+             " is the rule's hypothesis but is not stated: add a right-angle claim" +
+             (f.construction_proves ? " (the construction proves it)" : "");
+    case FindingKind::angle_unstated:
+      return "the angle at " + p[1] + " between " + arc(p[1], p[0]) + " and " + arc(p[1], p[2]) +
+             " is the rule's hypothesis but is not stated: add an angle claim";
+    case FindingKind::angle_not_enclosed:
+      return "the law of cosines for " + arc(p[0], p[2]) + " needs the angle at " + p[1] +
+             " between " + arc(p[1], p[0]) + " and " + arc(p[1], p[2]) + ", not the angle " + p[3] +
+             p[1] + p[4];
+    case FindingKind::angle_enclosed:
+      return "the claimed angle " + p[3] + p[1] + p[4] + " is enclosed by the sides " +
+             arc(p[1], p[0]) + " and " + arc(p[1], p[2]);
+    case FindingKind::great_circle:
+      return "det(" + p[0] + ", " + p[1] + ", " + p[2] + ") = 0";
+    case FindingKind::great_circle_unstated:
+      return "that " + p[0] + ", " + p[1] + " and " + p[2] +
+             " lie on one great circle is the rule's hypothesis but is not stated: add a pole "
+             "claim whose equator holds all three";
+    case FindingKind::between_unstated:
+      return "that " + f.between->middle + " lies between " + f.between->from + " and " +
+             f.between->to + " is the rule's hypothesis but is not stated: claim the arc " +
+             arc(p[0], p[1]) + " = " + print.angle(*f.given);
+    case FindingKind::between_claimed:
+      return f.verdict == kernel::Verdict::proved
+                 ? "the step claims the arc " + arc(p[0], p[1]) + " = " + print.angle(*f.given)
+                 : "the step claims the arc " + arc(p[0], p[1]) + " = " + print.angle(*f.claimed) +
+                       ", not " + print.angle(*f.given);
+    case FindingKind::rule_instance:
+      return instance_text(*f.instance, print);
+  }
+  return f.note;
+}
+
+std::string finding_in(const Finding& f, const Printer& print) {
+  std::string text = body(f, print);
+  if (!f.decider_reason) return text;
+  return text.empty() ? *f.decider_reason : text + ": " + *f.decider_reason;
+}
+
+}  // namespace
+
+std::string finding_text(const Finding& finding, const expr::SymbolTable& symbols) {
+  return finding_in(finding, Printer(&symbols));
+}
+
+std::string claim_message(const kernel::ClaimResult& claim) {
+  const Printer print(claim.symbols().get());
+  std::string message;
+  for (std::size_t i = 0; i < claim.findings().size(); ++i) {
+    if (i > 0) message += "; ";
+    message += finding_in(claim.findings()[i], print);
+  }
+  return message;
+}
+
+std::string suggestion_text(const kernel::ClaimResult& claim) {
+  if (!claim.suggestion()) return "";
+  const Printer print(claim.symbols().get());
+  const Suggestion& s = *claim.suggestion();
+  switch (s.field) {
+    case Suggestion::Field::angle_value:
+      return print.angle(*s.value);
+    case Suggestion::Field::expression:
+      return print.show(*s.value);
+    case Suggestion::Field::arc:
+      return "arc = " + quoted_list(s.points);
+    case Suggestion::Field::right_angle:
+      return "right-angle = " + quoted_list(s.points);
+    case Suggestion::Field::angle:
+      return "angle = " + quoted_list(s.points);
+    case Suggestion::Field::pole:
+      return "pole = \"" + s.points.front() +
+             "\", equator = " + quoted_list({s.points.begin() + 1, s.points.end()});
+    case Suggestion::Field::arc_with_value:
+      return "arc = " + quoted_list(s.points) + ", value = '" + print.angle(*s.value) + "'";
+    case Suggestion::Field::rule:
+      return "rule = \"" + s.name + "\"";
+    case Suggestion::Field::target:
+      return s.name;
+  }
+  return s.name;
+}
+
+std::string consequence_text(const kernel::ClaimResult& claim,
+                             const std::vector<kernel::ClaimResult>& siblings) {
+  if (!claim.consequence_of() || *claim.consequence_of() >= siblings.size()) return "";
+  return siblings[*claim.consequence_of()].what();
+}
+
+}  // namespace dc::report
