@@ -25,7 +25,24 @@ add_library(dc_report STATIC
   markdown_writer.cpp
   latex_writer.cpp
   report_files.cpp
-  explain.cpp)
+  explain.cpp
+  # report/index.html: the interactive page.
+  html_page.cpp
+  html_steps.cpp
+  html_data.cpp
+  html_mathml.cpp)
 target_link_libraries(dc_report
   PUBLIC dc_kernel dc_figures dc_diag
   PRIVATE dc_io dc_warnings nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+
+# The page's stylesheet and script are files of their own (linted, readable)
+# and embedded at configure time; CMake reruns when they change.
+set(page_assets ${CMAKE_CURRENT_SOURCE_DIR}/html/page.css ${CMAKE_CURRENT_SOURCE_DIR}/html/page.js)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${page_assets})
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/html/page.css DC_PAGE_CSS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/html/page.js DC_PAGE_JS)
+if(DC_PAGE_CSS MATCHES "\\)dc_asset\"" OR DC_PAGE_JS MATCHES "\\)dc_asset\"")
+  message(FATAL_ERROR "src/report/html: an asset contains the raw-string delimiter )dc_asset\"")
+endif()
+configure_file(html/html_assets.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report/html_assets.hpp @ONLY)
+target_include_directories(dc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -11,6 +11,7 @@
 #include "io/regular_file.hpp"
 #include "report/derivation_document.hpp"
 #include "report/figure_specs.hpp"
+#include "report/html_page.hpp"
 #include "report/latex_writer.hpp"
 #include "report/markdown_writer.hpp"
 
@@ -80,6 +81,7 @@ ReportFiles generate_report(const VerificationReport& report) {
   const Document doc = derivation_document(report);
   files["README.md"] = to_markdown(doc);
   files["derivation.tex"] = to_latex(doc);
+  if (auto page = html_page(report)) files["index.html"] = std::move(*page);
   for (const auto& f : report.files) {
     if (f.derivation.model().method == derivation::Method::spherical) {
       add_figures(f.derivation, files);
