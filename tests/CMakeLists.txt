@@ -93,6 +93,13 @@ set_tests_properties(differential_short PROPERTIES TIMEOUT 300)
 # The tester's judge on hand-written answers: it sees each kind of wrong one.
 add_test(NAME differential_oracle COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/differential_oracle_test.py)
 
+# report/index.html in Debian's headless chromium, driven through the
+# DevTools protocol (tests/browser/): fails, never skips, without chromium.
+add_test(NAME BrowserReportPage
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/page_test.py
+                 --binary $<TARGET_FILE:derivcheck> --source-dir ${PROJECT_SOURCE_DIR})
+set_tests_properties(BrowserReportPage PROPERTIES TIMEOUT 180)
+
 # The shipped binary has no definition of the fault hook, so nothing can
 # inject a fault into it; the fault-injected binary shows the check can fail.
 add_test(NAME ProductionBinaryCannotInjectFaults

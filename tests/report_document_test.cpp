@@ -50,7 +50,7 @@ TEST(ReportDocument, MatchesTheGoldenFiles) {
   const ReportFiles files = generate_report(
       report_of("tests/golden/small-derivation.toml", "tests/golden/small-derivation.toml"));
   const fs::path golden = test::source_path("tests/golden/small-report");
-  EXPECT_EQ(files.size(), 6u);  // README.md, derivation.tex, Figs. 1-4
+  EXPECT_EQ(files.size(), 7u);  // README.md, derivation.tex, index.html, Figs. 1-4
   for (const auto& [relative, content] : files) {
     EXPECT_EQ(content, read(golden / relative))
         << relative
@@ -139,7 +139,7 @@ TEST(ReportCommand, CheckFindsStaleMissingAndExtraFiles) {
       0);
   const test::RunResult fresh = check();
   EXPECT_EQ(fresh.exit_code, 0) << fresh.err;
-  EXPECT_NE(fresh.out.find("is current (13 files)"), std::string::npos);
+  EXPECT_NE(fresh.out.find("is current (14 files)"), std::string::npos);
 
   write(out / "figures" / "fig-06.svg", read(out / "figures" / "fig-06.svg") + " ");
   write(out / "notes.txt", "mine");

@@ -123,14 +123,14 @@ TEST(ReportPdf, PdfReplacesASymbolicLinkInsteadOfWritingThroughIt) {
   EXPECT_FALSE(fs::is_symlink(out + "/derivation.pdf"));
   EXPECT_TRUE(fs::is_regular_file(out + "/derivation.pdf"));
   EXPECT_EQ(read_text(out + "/derivation.pdf"), fake_pdf);
-  EXPECT_THAT(r.out, HasSubstr("wrote " + out + "/ (6 files)\nwrote " + out + "/derivation.pdf\n"));
+  EXPECT_THAT(r.out, HasSubstr("wrote " + out + "/ (7 files)\nwrote " + out + "/derivation.pdf\n"));
   // The old figure still goes when the PDF is written with the report, and
   // `report --check` does not count the PDF.
   EXPECT_FALSE(fs::exists(out + "/figures/fig-99.svg"));
   for (const auto& path : tree(out)) EXPECT_EQ(path.find(".derivcheck-staging"), std::string::npos);
   const RunResult check = run_derivcheck({"report", "--check", "--out", out, small_derivation()});
   EXPECT_EQ(check.exit_code, 0) << check.err;
-  EXPECT_THAT(check.out, HasSubstr("is current (6 files)"));
+  EXPECT_THAT(check.out, HasSubstr("is current (7 files)"));
 }
 
 // Two quotes, so that a path pasted into '...' for a shell, as before, ends
@@ -182,7 +182,7 @@ TEST(ReportPdf, AFailingLatexmkStillWritesTheReportWithoutAPdf) {
   const std::string out = dir / "out";
   const RunResult r = fakes.report(out);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_THAT(r.out, HasSubstr("wrote " + out + "/ (6 files)\n"));
+  EXPECT_THAT(r.out, HasSubstr("wrote " + out + "/ (7 files)\n"));
   EXPECT_THAT(r.out, HasSubstr("note: latexmk failed; no PDF (the LaTeX source is " + out +
                                "/derivation.tex)\n"));
   EXPECT_FALSE(fs::exists(out + "/derivation.pdf"));
