@@ -1,6 +1,6 @@
 #pragma once
-// The files of the report directory (README.md, derivation.tex, the SVG
-// figures and a built derivation.pdf), generated in memory, written
+// The files of the report directory (README.md, derivation.tex, index.html,
+// the SVG figures and a built derivation.pdf), generated in memory, written
 // all-or-nothing, and compared with what is on disk for `report --check`.
 
 #include <map>
