@@ -13,6 +13,7 @@ usage: page_test.py --binary build/derivcheck --source-dir ."""
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -261,7 +262,10 @@ def main():
         check(refuted == 2, "fewer than two teaching files have a counterexample to choose")
     finally:
         browser.close()
-    print(f"{len(failures)} failures; {time.monotonic() - started:.1f} s; screenshots in {shots}")
+        if not args.shots:
+            shutil.rmtree(work, ignore_errors=True)
+    kept = f"; screenshots in {shots}" if args.shots else ""
+    print(f"{len(failures)} failures; {time.monotonic() - started:.1f} s{kept}")
     return 1 if failures else 0
 
 
