@@ -122,7 +122,7 @@ TEST(ReportCommand, TwoProcessesWriteTheSameBytes) {
     EXPECT_EQ(read(entry.path()), read(b / fs::relative(entry.path(), a))) << entry.path();
     ++compared;
   }
-  EXPECT_EQ(compared, 13u);
+  EXPECT_EQ(compared, 14u);
   fs::remove_all(a);
   fs::remove_all(b);
 }

@@ -147,7 +147,7 @@ json step_json(const kernel::StepResult& step, const derivation::Derivation& d,
 
 }  // namespace
 
-std::string page_data_json(const kernel::CheckedDerivation& checked) {
+std::string page_data_json(const kernel::CheckedDerivation& checked, const std::string& file) {
   const derivation::Derivation& d = checked.model();
   const std::map<std::string, figures::Vec3> points = drawing_points(checked);
   const std::map<std::string, double> defaults = drawing_angles(d);
@@ -174,7 +174,7 @@ std::string page_data_json(const kernel::CheckedDerivation& checked) {
   for (const auto& step : checked.steps())
     if (step.spherical_step() != nullptr) steps.push_back(step_json(step, d, by_number, points));
 
-  const json page = {{"file", checked.file()},
+  const json page = {{"file", file},
                      {"verdict", trig::to_string(checked.verdict())},
                      {"angles", angles},
                      {"points", point_list},

@@ -30,7 +30,8 @@ std::string angle_controls(const derivation::Derivation& d) {
          "Enter or a click on a claim marks it on the sphere.</p>\n</section>\n";
 }
 
-std::string page(const kernel::CheckedDerivation& checked) {
+// `file` is the derivation's path as the user gave it, as the Markdown shows it.
+std::string page(const kernel::CheckedDerivation& checked, const std::string& file) {
   const derivation::Derivation& d = checked.model();
   const auto points = drawing_points(checked);
   const std::vector<FigureSpec> specs = derivation_figures(d);
@@ -47,7 +48,7 @@ std::string page(const kernel::CheckedDerivation& checked) {
       xml_escape(d.title) + "</title>\n<style>\n" + std::string(html_page_css) +
       "</style>\n</head>\n<body>\n<header>\n<h1>" + xml_escape(d.title) + "</h1>\n";
   if (!d.source.empty()) out += "<p class=\"source\">" + xml_escape(d.source) + "</p>\n";
-  out += "<p>Checked by derivcheck from <code>" + xml_escape(checked.file()) +
+  out += "<p>Checked by derivcheck from <code>" + xml_escape(file) +
          "</code>: <span class=\"verdict " +
          std::string(checked.verdict() == trig::Verdict::proved ? "proved" : "failed") + "\">" +
          trig::to_string(checked.verdict()) + "</span>.</p>\n</header>\n<main>\n" +
@@ -62,7 +63,7 @@ std::string page(const kernel::CheckedDerivation& checked) {
     out += step_section(step, d, s->figure ? svg_of(*s->figure) : std::string());
   }
   out += "</main>\n<script type=\"application/json\" id=\"derivcheck-data\">" +
-         page_data_json(checked) + "</script>\n<script>\n" + std::string(html_page_js) +
+         page_data_json(checked, file) + "</script>\n<script>\n" + std::string(html_page_js) +
          "</script>\n</body>\n</html>\n";
   return out;
 }
@@ -73,7 +74,7 @@ std::optional<std::string> html_page(const VerificationReport& report) {
   for (const auto& f : report.files) {
     if (f.derivation.model().method != derivation::Method::spherical) continue;
     if (!f.derivation.construction_failure().empty()) return std::nullopt;
-    return page(f.derivation);
+    return page(f.derivation, f.path);
   }
   return std::nullopt;
 }
