@@ -73,3 +73,4 @@ endif()
 if(DERIVCHECK_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/Install.cmake)       # cmake --install, derivcheck(1), bash completion, cpack -G DEB

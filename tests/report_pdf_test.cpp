@@ -173,7 +173,8 @@ TEST(ReportPdf, TheScratchDirectoryIsNewUnderTmpdirAndRemoved) {
   EXPECT_FALSE(std::regex_match(name, std::regex("derivcheck-pdf-[0-9]+"))) << name;
   EXPECT_FALSE(fs::exists(scratch));
   EXPECT_TRUE(tree(fakes / "tmp").empty());
-  EXPECT_EQ(fakes.recorded("latexmk.args"), "-pdf\n-interaction=nonstopmode\nderivation.tex\n");
+  EXPECT_EQ(fakes.recorded("latexmk.args"),
+            "-pdf\n-interaction=nonstopmode\n-jobname=derivation\nreproducible.tex\n");
 }
 
 TEST(ReportPdf, AFailingLatexmkStillWritesTheReportWithoutAPdf) {

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/version.hpp"
 #include "expr/source_position.hpp"
 #include "trig/internal_error.hpp"
 
@@ -67,19 +68,28 @@ std::vector<std::string> separate_positionals(CLI::App& app, int argc, const cha
 
 }  // namespace
 
+void configure_app(CLI::App& app, Streams streams, Action& selected) {
+  app.require_subcommand(1);
+  app.set_version_flag("--version", version_line());
+  std::string footer = "Exit status:";
+  for (const auto& [code, meaning] : exit_code_meanings) {
+    footer += "\n  " + std::to_string(static_cast<int>(code)) + "  " + meaning;
+  }
+  app.footer(footer + "\n\nEach command has its own --help; man derivcheck has them all.");
+  add_prove_command(app, streams, selected);
+  add_matrix_command(app, streams, selected);
+  add_verify_command(app, streams, selected);
+  add_report_command(app, streams, selected);
+  add_explain_command(app, streams, selected);
+  add_identify_command(app, streams, selected);
+  add_new_command(app, streams, selected);
+}
+
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   try {
-    CLI::App app{"derivcheck: exact verification of trigonometric derivations", "derivcheck"};
-    app.require_subcommand(1);
-    app.set_version_flag("--version", "derivcheck 0.1.0");
+    CLI::App app{app_description, "derivcheck"};
     Action selected;
-    Streams streams{out, err};
-    add_prove_command(app, streams, selected);
-    add_matrix_command(app, streams, selected);
-    add_verify_command(app, streams, selected);
-    add_report_command(app, streams, selected);
-    add_explain_command(app, streams, selected);
-    add_identify_command(app, streams, selected);
+    configure_app(app, Streams{out, err}, selected);
     try {
       std::vector<std::string> args = separate_positionals(app, argc, argv);
       std::reverse(args.begin(), args.end());

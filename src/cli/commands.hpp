@@ -17,11 +17,20 @@ struct Streams {
 /// Returns the exit code. May throw; run() maps exceptions to exit codes.
 using Action = std::function<int()>;
 
+/// The program's one-line description, for --help and the man page's NAME.
+inline constexpr const char* app_description =
+    "derivcheck: exact verification of trigonometric derivations";
+
+/// Adds every command, the version flag and the exit codes to `app`: the one
+/// source of --help, the man page and the bash completion (docs_main.cpp).
+void configure_app(CLI::App& app, Streams streams, Action& selected);
+
 void add_prove_command(CLI::App& app, Streams streams, Action& selected);
 void add_matrix_command(CLI::App& app, Streams streams, Action& selected);
 void add_verify_command(CLI::App& app, Streams streams, Action& selected);
 void add_report_command(CLI::App& app, Streams streams, Action& selected);
 void add_explain_command(CLI::App& app, Streams streams, Action& selected);
 void add_identify_command(CLI::App& app, Streams streams, Action& selected);
+void add_new_command(CLI::App& app, Streams streams, Action& selected);
 
 }  // namespace dc::cli

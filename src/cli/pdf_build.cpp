@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 #include <vector>
 
 #include "io/directory.hpp"
@@ -31,14 +33,36 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-// Runs `argv` (found on PATH) with `directory` as its working directory and
-// stdin, stdout and stderr on /dev/null. No shell: each argument reaches the
-// program as it is, whatever quotes or `$(...)` a path has. Returns the exit
-// status, or -1 when the program could not be started or was killed.
+// Our environment for LaTeX and rsvg-convert, made reproducible: a date
+// from SOURCE_DATE_EPOCH (the caller's, else 0) wherever a date is still
+// written, and FORCE_SOURCE_DATE=1 so that TeX's \today and \time use it.
+std::vector<std::string> reproducible_environment() {
+  std::vector<std::string> environment;
+  bool epoch = false;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    if (entry.rfind("FORCE_SOURCE_DATE=", 0) == 0) continue;
+    epoch = epoch || entry.rfind("SOURCE_DATE_EPOCH=", 0) == 0;
+    environment.push_back(entry);
+  }
+  if (!epoch) environment.emplace_back("SOURCE_DATE_EPOCH=0");
+  environment.emplace_back("FORCE_SOURCE_DATE=1");
+  return environment;
+}
+
+// Runs `argv` (found on PATH) with `directory` as its working directory,
+// stdin, stdout and stderr on /dev/null and reproducible_environment(). No
+// shell: each argument reaches the program as it is, whatever quotes or
+// `$(...)` a path has. Returns the exit status, or -1 when the program could
+// not be started or was killed.
 int run_quietly(std::vector<std::string> argv, const io::FileDescriptor& directory) {
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
+  std::vector<std::string> environment = reproducible_environment();
+  std::vector<char*> envp;
+  for (auto& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) return -1;
   if (pid == 0) {
@@ -49,7 +73,7 @@ int run_quietly(std::vector<std::string> argv, const io::FileDescriptor& directo
       ::_exit(127);
     }
     if (null > 2) ::close(null);
-    ::execvp(args[0], args.data());
+    ::execvpe(args[0], args.data(), envp.data());
     ::_exit(127);
   }
   int status = 0;
@@ -93,7 +117,8 @@ Pdf build_pdf(const report::ReportFiles& files, const std::string& out) {
       if (!on_path(program)) {
         return {std::nullopt, std::string("note: ") + program +
                                   " not found, so no PDF was built (install latexmk, "
-                                  "texlive-latex-recommended and librsvg2-bin to build it)\n"};
+                                  "texlive-latex-recommended, cm-super and librsvg2-bin to "
+                                  "build it: scripts/setup --pdf)\n"};
       }
     }
     const ScratchDirectory scratch;
@@ -114,8 +139,16 @@ Pdf build_pdf(const report::ReportFiles& files, const std::string& out) {
       // A figure that does not convert is a box with its name in the PDF.
       run_quietly({"rsvg-convert", "-f", "pdf", "-o", pdf, relative}, scratch.fd());
     }
-    const int rc = run_quietly({"latexmk", "-pdf", "-interaction=nonstopmode", "derivation.tex"},
-                               scratch.fd());
+    // The same bytes on every run: no dates, no trailer /ID, and none of the
+    // figures' file names or metadata (pdfTeX's PTEX.* keys). A wrapper sets
+    // them, so report/derivation.tex stays plain LaTeX.
+    io::write_new_file_at(scratch.fd().get(), "reproducible.tex",
+                          "\\pdfinfoomitdate=1\n\\pdftrailerid{}\n\\pdfsuppressptexinfo=-1\n"
+                          "\\input{derivation.tex}\n",
+                          scratch.path() + "/reproducible.tex");
+    const int rc = run_quietly(
+        {"latexmk", "-pdf", "-interaction=nonstopmode", "-jobname=derivation", "reproducible.tex"},
+        scratch.fd());
     if (rc != 0 ||
         io::entry_kind_at(scratch.fd().get(), "derivation.pdf",
                           scratch.path() + "/derivation.pdf") != io::EntryKind::regular) {

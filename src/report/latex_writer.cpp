@@ -1,5 +1,7 @@
 #include "report/latex_writer.hpp"
 
+#include <cctype>
+
 namespace dc::report {
 namespace {
 
@@ -61,9 +63,24 @@ std::string inline_text(const Paragraph& p) {
       case Span::Kind::strong:
         out += "\\textbf{" + escape_text(s.content) + "}";
         break;
-      case Span::Kind::code:
-        out += "\\texttt{" + escape_text(s.content) + "}";
+      case Span::Kind::code: {
+        // Typewriter text never hyphenates: a long file name or product
+        // would run into the next table column, so it may break after a '*',
+        // a '/' or a '-' inside a name (not after a minus sign).
+        const std::string escaped = escape_text(s.content);
+        const auto in_name = [&escaped](std::size_t i) {
+          return i < escaped.size() && std::isalnum(static_cast<unsigned char>(escaped[i])) != 0;
+        };
+        std::string code;
+        for (std::size_t i = 0; i < escaped.size(); ++i) {
+          code += escaped[i];
+          const bool slash = (escaped[i] == '/' || escaped[i] == '*') && in_name(i + 1);
+          const bool hyphen = escaped[i] == '-' && i > 0 && in_name(i - 1) && in_name(i + 1);
+          if (slash || hyphen) code += "\\allowbreak{}";
+        }
+        out += "\\texttt{" + code + "}";
         break;
+      }
     }
   }
   return out;
