@@ -1,7 +1,9 @@
 # The commit derivcheck is built from, for `derivcheck --version`: `git
-# describe` at configure time; in a tarball made by `git archive`, the commit
-# git wrote into cmake/commit.txt (export-subst, .gitattributes); else
-# "unknown". -DDERIVCHECK_COMMIT=... overrides both (distribution builds).
+# describe` at configure time (not again at each commit, which would relink
+# every test program; run cmake again to refresh it); in a tarball made by
+# `git archive`, the commit git wrote into cmake/commit.txt (export-subst,
+# .gitattributes); else "unknown". -DDERIVCHECK_COMMIT=... overrides both
+# (distribution builds).
 set(DERIVCHECK_COMMIT "" CACHE STRING "Commit shown by --version (empty: from git, or cmake/commit.txt)")
 
 set(derivcheck_commit "${DERIVCHECK_COMMIT}")
@@ -14,13 +16,6 @@ if(derivcheck_commit STREQUAL "")
                     RESULT_VARIABLE git_result ERROR_QUIET)
     if(NOT git_result EQUAL 0)
       set(derivcheck_commit "")
-    endif()
-    # Configure again when HEAD moves, so --version follows new commits.
-    execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --path-format=absolute --git-path logs/HEAD
-                    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-                    OUTPUT_VARIABLE git_head_log OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-    if(git_head_log AND EXISTS "${git_head_log}")
-      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${git_head_log}")
     endif()
   endif()
 endif()

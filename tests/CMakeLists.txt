@@ -121,3 +121,5 @@ foreach(case IN ITEMS "kernel;result_maker;dc_report;kernel/check.hpp"
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/internal_headers/${layer}_${header}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/support/internal_headers_not_includable.cmake)
 endforeach()
+
+include(install_tests.cmake)  # install, .deb, man page, schema, CI examples (issue 19)

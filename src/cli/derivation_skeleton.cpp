@@ -93,7 +93,7 @@ class Writer {
          << "# `derivcheck verify` proves it as it stands. Add a step for each entry,\n"
          << "# then drop `derives` (docs/derivation-format.md).\n\n"
          << "format = 1\n"
-         << "title = \"The " << sequence() << " rotation matrix (" << method << ")\"\n"
+         << "title = \"The rotation matrix of the intrinsic sequence " << sequence() << "\"\n"
          << "source = \"the publication this derivation follows\"\n"
          << "method = \"" << method << "\"\n"
          << "# The convention whose passive matrix (`derivcheck matrix " << sequence()

@@ -81,8 +81,10 @@ void write_man_page(const CLI::App& app, std::ostream& out) {
     out << ".B derivcheck " << roff(c->get_name()) << "\n.I "
         << roff(trimmed(f->make_usage(c, "").substr(std::string("Usage:").size()))) << "\n.br\n";
   }
-  out << ".B derivcheck\n\\fB\\-\\-help\\fR | \\fB\\-\\-version\\fR\n"
-      << ".SH DESCRIPTION\n"
+  out << ".B derivcheck\n.I "
+      << roff(trimmed(f->make_usage(&app, "").substr(std::string("Usage:").size())))
+      << "\n.SH DESCRIPTION\n"
+      << roff(app.get_description()) << ".\n.PP\n"
       << "derivcheck verifies trigonometric derivations exactly: each claim of a derivation "
          "file is decided by an exact normal form and cross\\-checked modulo a random prime. "
          "Each command below also prints its options with \\fBderivcheck\\fR \\fICOMMAND\\fR "
