@@ -10,6 +10,7 @@
 #include <cln/numtheory.h>
 #include <gtest/gtest.h>
 
+#include "support/test_support.hpp"
 #include "trig/modular_check.hpp"
 #include "trig/modular_field.hpp"
 
@@ -288,6 +289,54 @@ TEST_F(TrigModularCheck, ReasonForAHugeDagIsShort) {
 }
 
 // --- the field -----------------------------------------------------------------
+
+// --- one prime per run -------------------------------------------------------
+
+TEST_F(TrigModularCheck, PrimeIsChosenOncePerProcess) {
+  // The first check of the process may choose the run's prime; no check
+  // after it chooses another or runs a primality test, whatever its symbols
+  // and angles (15 degrees needs the roots of 2 and 3 the run's prime has).
+  const ModularCheck first = modular_check(sin(x), sin(x), 1);
+  ASSERT_EQ(first.outcome, Outcome::zero_at_all_points) << first.detail;
+  const std::uint64_t tests_before = mod::probable_prime_calls();
+  for (std::uint64_t seed = 2; seed < 40; ++seed) {
+    const ModularCheck result =
+        modular_check(sin(x + y + GiNaC::Pi / 12),
+                      sin(x) * cos(y + GiNaC::Pi / 12) + cos(x) * sin(y + GiNaC::Pi / 12), seed);
+    ASSERT_EQ(result.outcome, Outcome::zero_at_all_points) << result.detail;
+    EXPECT_TRUE(cln::equal(result.prime, first.prime));
+  }
+  EXPECT_EQ(mod::probable_prime_calls(), tests_before);
+  EXPECT_EQ(dc::trig::run_prime_choices(), 1u);
+}
+
+TEST_F(TrigModularCheck, SharedPrimeStillRefutesFalseIdentities) {
+  // The same prime for every claim, yet each false identity is caught.
+  for (std::uint64_t seed = 1; seed < 30; ++seed) {
+    EXPECT_EQ(outcome_of(pow(sin(x), 2), 1 - cos(x), seed), Outcome::nonzero);
+    EXPECT_EQ(outcome_of(sin(x + y), sin(x) * cos(y) - cos(x) * sin(y), seed), Outcome::nonzero);
+    EXPECT_EQ(outcome_of(cos(x + GiNaC::Pi / 12), cos(x) - sin(x) / 12, seed), Outcome::nonzero);
+  }
+  EXPECT_EQ(dc::trig::run_prime_choices(), 1u);
+}
+
+TEST_F(TrigModularCheck, RadicandWithoutRootUnderTheRunPrimeGetsItsOwn) {
+  // sqrt(7) has a square root modulo only half the primes; whichever way,
+  // the check evaluates and decides.
+  EXPECT_EQ(outcome_of(root(7) * root(7), 7), Outcome::zero_at_all_points);
+  EXPECT_EQ(outcome_of(root(7) * sin(x), root(5) * sin(x)), Outcome::nonzero);
+}
+
+TEST(TrigModularBound, UnionBoundOverTheClaimsOfARun) {
+  // One claim of degree below 2^7, 4 points, p >= 2^126: 4 * (7 - 126).
+  EXPECT_DOUBLE_EQ(dc::trig::survival_bound_log2(1, 128, 4, 127), -476.0);
+  // 2^30 claims (a billion) add 30 to the exponent.
+  EXPECT_DOUBLE_EQ(dc::trig::survival_bound_log2(std::uint64_t{1} << 30, 128, 4, 127), -446.0);
+  // The README states these two numbers.
+  const std::string readme = dc::test::read_text(std::string(DERIVCHECK_SOURCE_DIR) + "/README.md");
+  EXPECT_NE(readme.find("2⁻⁴⁷⁶"), std::string::npos);
+  EXPECT_NE(readme.find("2⁻⁴⁴⁶"), std::string::npos);
+}
 
 TEST(TrigModularField, UnitPointsLieOnTheCircle) {
   mod::DeterministicRng rng(3);

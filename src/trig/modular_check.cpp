@@ -1,6 +1,7 @@
 #include "trig/modular_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <numeric>
@@ -12,6 +13,7 @@
 #include <streambuf>
 #include <unordered_map>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include <cln/integer_io.h>
@@ -42,21 +44,62 @@ std::uint64_t run_seed() {
   return seed;
 }
 
-// The run's prime, in which 2 and 3 have square roots (for multiples of
-// 15 degrees), chosen once; an identity whose radicands have no square root
-// modulo it draws a prime of its own.
-std::optional<cln::cl_I> prime_for(const std::vector<cln::cl_I>& needed,
-                                   mod::DeterministicRng& rng) {
-  static const std::optional<cln::cl_I> shared = [] {
+std::size_t run_field_choices = 0;
+
+// The run's field, a prime in which 2 and 3 have square roots (for multiples
+// of 15 degrees), with those roots: chosen, tested for primality and rooted
+// once per process, never per claim.
+struct RunField {
+  mod::Field field;
+  mod::SquareRoots roots;  ///< of 2 and 3
+};
+
+const std::optional<RunField>& run_field() {
+  static const std::optional<RunField> shared = []() -> std::optional<RunField> {
+    ++run_field_choices;
     mod::DeterministicRng own(run_seed() ^ 0x9e3779b97f4a7c15ULL);
     const std::vector<cln::cl_I> base{2, 3};
-    return mod::choose_prime(own, base, prime_min_bits);
+    const std::optional<cln::cl_I> prime = mod::choose_prime(own, base, prime_min_bits);
+    if (!prime) return std::nullopt;
+    const mod::Field field(*prime);
+    std::optional<mod::SquareRoots> roots = mod::SquareRoots::create(field, base);
+    if (!roots) return std::nullopt;
+    return RunField{field, std::move(*roots)};
   }();
-  if (shared) {
-    const mod::Field field(*shared);
-    if (mod::SquareRoots::create(field, needed)) return shared;
+  return shared;
+}
+
+// The field and square roots of one check: the run's, or (when a radicand
+// has no square root modulo the run's prime) a prime of its own.
+struct FieldChoice {
+  const RunField* run = nullptr;
+  std::optional<mod::Field> own_field;
+  std::optional<mod::SquareRoots> own_roots;
+  [[nodiscard]] const mod::Field& field() const { return own_field ? *own_field : run->field; }
+  [[nodiscard]] const mod::SquareRoots& roots() const {
+    return own_roots ? *own_roots : run->roots;
   }
-  return mod::choose_prime(rng, needed, prime_min_bits);
+};
+
+enum class NoField { no_prime, no_root };
+
+std::variant<FieldChoice, NoField> field_for(const std::vector<cln::cl_I>& needed,
+                                             mod::DeterministicRng& rng) {
+  FieldChoice choice;
+  if (const std::optional<RunField>& run = run_field()) {
+    choice.run = &*run;
+    const bool only_base = std::all_of(needed.begin(), needed.end(),
+                                       [](const cln::cl_I& q) { return q == 2 || q == 3; });
+    if (only_base) return choice;
+    choice.own_roots = mod::SquareRoots::create(run->field, needed);
+    if (choice.own_roots) return choice;
+  }
+  const std::optional<cln::cl_I> prime = mod::choose_prime(rng, needed, prime_min_bits);
+  if (!prime) return NoField::no_prime;
+  choice.own_field.emplace(*prime);
+  choice.own_roots = mod::SquareRoots::create(*choice.own_field, needed);
+  if (!choice.own_roots) return NoField::no_root;
+  return choice;
 }
 
 ModularCheck not_evaluable(ModularCheck result, std::string reason) {
@@ -66,6 +109,15 @@ ModularCheck not_evaluable(ModularCheck result, std::string reason) {
 }
 
 }  // namespace
+
+std::size_t run_prime_choices() { return run_field_choices; }
+
+double survival_bound_log2(std::uint64_t claims, std::uint64_t degree, int points,
+                           std::size_t prime_bits) {
+  // p >= 2^(bits - 1); log2 of claims * (degree / p)^points.
+  return std::log2(static_cast<double>(claims)) +
+         points * (std::log2(static_cast<double>(degree)) - static_cast<double>(prime_bits - 1));
+}
 
 ModularCheck modular_check(const expr::SyntaxTree& lhs, const expr::SyntaxTree& rhs,
                            std::uint64_t seed, int points, Budget* budget) {
@@ -101,17 +153,18 @@ ModularCheck modular_check(const expr::SyntaxTree& lhs, const expr::SyntaxTree& 
   needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
 
   mod::DeterministicRng rng(seed ^ run_seed());
-  const std::optional<cln::cl_I> prime = prime_for(needed, rng);
-  if (!prime) {
-    return not_evaluable(result,
-                         "no prime found for which all radicands have square roots (their "
-                         "product is too large)");
+  const std::variant<FieldChoice, NoField> chosen = field_for(needed, rng);
+  if (std::holds_alternative<NoField>(chosen)) {
+    return not_evaluable(result, std::get<NoField>(chosen) == NoField::no_prime
+                                     ? "no prime found for which all radicands have square "
+                                       "roots (their product is too large)"
+                                     : "a radicand's prime factor has no square root mod p");
   }
-  const mod::Field field(*prime);
+  const FieldChoice& choice = std::get<FieldChoice>(chosen);
+  const mod::Field& field = choice.field();
+  const mod::SquareRoots* roots = &choice.roots();
   result.prime_bits = field.bits();
-  result.prime = *prime;
-  const std::optional<mod::SquareRoots> roots = mod::SquareRoots::create(field, needed);
-  if (!roots) return not_evaluable(result, "a radicand's prime factor has no square root mod p");
+  result.prime = field.prime();
 
   // Point-independent images.
   std::vector<std::optional<cln::cl_MI>> rational_images;

@@ -30,7 +30,7 @@ struct ModularCheck {
 };
 
 /// Evaluates lhs - rhs at `points` random points modulo the run's random
-/// prime (chosen once per process; see prime_for), the points drawn from
+/// prime (chosen, tested and given its roots of 2 and 3 once per process), the points drawn from
 /// `seed` and the run's seed. Points where a written divisor vanishes are
 /// skipped and replaced; sqrt(b)^(2n) is read as b^n, its value where b >= 0.
 /// A nonzero value proves the identity false; zero at k points makes a false
@@ -39,6 +39,19 @@ struct ModularCheck {
 [[nodiscard]] ModularCheck modular_check(const expr::SyntaxTree& lhs, const expr::SyntaxTree& rhs,
                                          std::uint64_t seed, int points = 4,
                                          Budget* budget = nullptr);
+
+/// How many times this process has chosen the run's prime: 1 once any
+/// modular_check has run, and never more (for the tests of that promise).
+[[nodiscard]] std::size_t run_prime_choices();
+
+/// log2 of the union bound on a run: the probability that any of `claims`
+/// false identities of degree at most `degree` (in the t of all symbols,
+/// after clearing denominators) is zero at all `points` random points
+/// modulo a prime of `prime_bits` bits is at most claims * (degree /
+/// 2^(prime_bits - 1))^points (Schwartz-Zippel for each claim, one prime for
+/// all). README, "The second check".
+[[nodiscard]] double survival_bound_log2(std::uint64_t claims, std::uint64_t degree, int points,
+                                         std::size_t prime_bits);
 
 /// modular_check() of expressions the kernel built itself, read off their
 /// GiNaC form (expr::syntax_of): for tests and for computed expressions.

@@ -161,7 +161,14 @@ bool strong_probable_prime(u128 n) {
 // The last n found prime in this thread is remembered (the predicate is a
 // pure function of n), so that Field's own test of the prime choose_prime
 // has just returned costs nothing.
+namespace {
+thread_local std::uint64_t calls_of_probable_prime = 0;
+}  // namespace
+
+std::uint64_t probable_prime_calls() { return calls_of_probable_prime; }
+
 bool probable_prime(const cln::cl_I& n) {
+  ++calls_of_probable_prime;
   const uintC bits = cln::integer_length(n);
   if (bits <= 64 || bits > 128 || cln::minusp(n)) return cln::isprobprime(n);
   const u128 value = (static_cast<u128>(cln::cl_I_to_UQ(cln::ldb(n, cln::cl_byte(64, 64)))) << 64) |

@@ -133,6 +133,10 @@ struct PrimePower {
 /// `verify` there); other sizes go to CLN. Tested against CLN.
 [[nodiscard]] bool probable_prime(const cln::cl_I& n);
 
+/// How many times this thread has called probable_prime: the tests show
+/// with it that a claim's modular check tests no prime.
+[[nodiscard]] std::uint64_t probable_prime_calls();
+
 /// Chooses a probable prime p = 3 (mod 4), of at least `min_bits` bits,
 /// for which every q in `must_be_squares` (primes, e.g. from
 /// factor_by_trial_division; duplicates are ignored) is a nonzero square mod
