@@ -4,6 +4,7 @@ add_library(dc_cli STATIC
   app.cpp
   limit_options.cpp
   prove_command.cpp
+  identity_list.cpp
   matrix_command.cpp
   matrix_request.cpp
   verify_command.cpp

@@ -1,17 +1,22 @@
-// `derivcheck prove LHS RHS`: decides one identity.
+// `derivcheck prove LHS RHS`: decides one identity; `prove --file FILE`
+// decides one a line (cli/identity_list.hpp), in one process.
 
+#include <algorithm>
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/identity_list.hpp"
 #include "cli/limit_options.hpp"
 #include "diag/diagnostic.hpp"
 #include "expr/parser.hpp"
 #include "expr/printer.hpp"
+#include "io/regular_file.hpp"
 #include "report/counterexample_json.hpp"
 #include "report/text_writer.hpp"
 #include "trig/decide.hpp"
@@ -22,6 +27,7 @@ namespace {
 struct ProveOptions {
   std::string lhs;
   std::string rhs;
+  std::string file;
   std::string format = "text";
   LimitOptions limits;
 };
@@ -86,12 +92,12 @@ void print_text(std::ostream& out, const trig::IdentityVerdict& v, const ProveOp
   out << (v.verdict() == trig::Verdict::unproved ? "  why: " : "  how: ") << v.reason() << '\n';
 }
 
-nlohmann::json to_json(const trig::IdentityVerdict& v, const ProveOptions& o,
-                       const expr::SymbolTable& symbols) {
+nlohmann::json to_json(const trig::IdentityVerdict& v, const std::string& lhs,
+                       const std::string& rhs, const expr::SymbolTable& symbols) {
   nlohmann::json j;
   j["verdict"] = trig::to_string(v.verdict());
-  j["lhs"] = o.lhs;
-  j["rhs"] = o.rhs;
+  j["lhs"] = lhs;
+  j["rhs"] = rhs;
   j["reason"] = v.reason();
   j["side_conditions"] = nlohmann::json::array();
   for (const auto& s : v.side_conditions()) j["side_conditions"].push_back(show(s, symbols));
@@ -108,7 +114,84 @@ nlohmann::json to_json(const trig::IdentityVerdict& v, const ProveOptions& o,
   return j;
 }
 
+// One line of text: "FILE:LINE: VERDICT: lhs = rhs", then the counterexample
+// or why it is unproved.
+void print_line(std::ostream& out, const std::string& file, const IdentityLine& identity,
+                const trig::IdentityVerdict& v) {
+  out << file << ':' << identity.line << ": " << trig::to_string(v.verdict()) << ": "
+      << identity.lhs << " = " << identity.rhs;
+  if (const auto& c = v.counterexample()) {
+    out << "  counterexample:";
+    const char* separator = " ";
+    for (const auto& a : c->angles) {
+      out << separator << a.name << " = " << (a.exact_degrees ? a.degrees : a.exact_value)
+          << (a.exact_degrees ? "°" : "");
+      separator = ", ";
+    }
+  } else if (v.verdict() == trig::Verdict::unproved) {
+    out << "  why: " << v.reason();
+  }
+  out << '\n';
+}
+
+int run_prove_file(const ProveOptions& o, Streams streams) {
+  std::string text;
+  try {
+    text = io::read_regular_file(o.file, o.limits.max_file_bytes);
+  } catch (const io::ReadError& e) {
+    report::write_diagnostics(streams.err, {diag::error(o.file, {1, 1}, e.message())});
+    return exit_bad_input;
+  }
+  IdentityList list = split_identity_list(text, o.file);
+  if (list.identities.empty() && list.problems.empty()) {
+    list.problems.push_back(diag::error(o.file, {1, 1}, "no identity `lhs = rhs` in this file"));
+  }
+  trig::DecideOptions options;
+  options.work_units = o.limits.work_units;
+  const trig::IdentityDecider decider(options);
+  std::size_t counts[3] = {0, 0, 0};  // proved, refuted, unproved
+  std::vector<diag::Diagnostic> problems = std::move(list.problems);
+  for (const IdentityLine& identity : list.identities) {
+    expr::SymbolTable symbols;  // each line its own symbols
+    expr::Parsed lhs, rhs;
+    try {
+      lhs = expr::parse_written(identity.lhs, symbols, o.limits.limits, identity.lhs_at);
+      rhs = expr::parse_written(identity.rhs, symbols, o.limits.limits, identity.rhs_at);
+    } catch (const expr::SourceError& e) {
+      problems.push_back(diag::error(o.file, e));
+      continue;
+    }
+    const trig::IdentityVerdict verdict = decider.decide(lhs, rhs);
+    ++counts[verdict.proved() ? 0 : verdict.verdict() == trig::Verdict::refuted ? 1 : 2];
+    if (o.format == "json") {
+      nlohmann::json j{{"file", o.file}, {"line", identity.line}};
+      j.update(to_json(verdict, identity.lhs, identity.rhs, symbols));
+      streams.out << j.dump() << '\n';
+    } else {
+      print_line(streams.out, o.file, identity, verdict);
+    }
+  }
+  // Problems in file order, after the verdicts so stdout stays one a line.
+  std::stable_sort(problems.begin(), problems.end(),
+                   [](const auto& a, const auto& b) { return a.position.line < b.position.line; });
+  report::write_diagnostics(streams.err, problems);
+  if (o.format != "json") {
+    const std::size_t total = counts[0] + counts[1] + counts[2];
+    streams.out << "summary: " << total << (total == 1 ? " identity: " : " identities: ")
+                << counts[0] << " proved, " << counts[1] << " refuted, " << counts[2]
+                << " unproved";
+    if (!problems.empty()) {
+      streams.out << "; " << problems.size() << (problems.size() == 1 ? " line" : " lines")
+                  << " not read";
+    }
+    streams.out << '\n';
+  }
+  if (!problems.empty()) return exit_bad_input;
+  return counts[1] + counts[2] == 0 && counts[0] > 0 ? exit_ok : exit_failed;
+}
+
 int run_prove(const ProveOptions& o, Streams streams) {
+  if (!o.file.empty()) return run_prove_file(o, streams);
   expr::SymbolTable symbols;
   expr::Parsed lhs, rhs;
   try {
@@ -127,7 +210,7 @@ int run_prove(const ProveOptions& o, Streams streams) {
   options.work_units = o.limits.work_units;
   const trig::IdentityVerdict verdict = trig::IdentityDecider(options).decide(lhs, rhs);
   if (o.format == "json") {
-    streams.out << to_json(verdict, o, symbols).dump(2) << '\n';
+    streams.out << to_json(verdict, o.lhs, o.rhs, symbols).dump(2) << '\n';
   } else {
     print_text(streams.out, verdict, o, symbols);
   }
@@ -141,13 +224,22 @@ void add_prove_command(CLI::App& app, Streams streams, Action& selected) {
   CLI::App* sub = app.add_subcommand(
       "prove",
       "Decide one identity LHS = RHS: PROVED, REFUTED (with a counterexample) or UNPROVED");
-  sub->add_option("LHS", options->lhs, "Left side, e.g. 'cos(90deg + x)'")->required();
-  sub->add_option("RHS", options->rhs, "Right side, e.g. '-sin(x)'")->required();
+  CLI::Option* lhs = sub->add_option("LHS", options->lhs, "Left side, e.g. 'cos(90deg + x)'");
+  CLI::Option* rhs = sub->add_option("RHS", options->rhs, "Right side, e.g. '-sin(x)'");
+  CLI::Option* file = sub->add_option(
+      "--file", options->file,
+      "Decide every line `lhs = rhs` of FILE ('#' comments, blank lines skipped), one verdict a "
+      "line (JSON lines with --format json); exit 0 only if all are PROVED");
+  lhs->excludes(file);
+  rhs->excludes(file);
   sub->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   add_limit_options(*sub, options->limits, LimitScope::single_proofs);
-  sub->callback([options, streams, &selected] {
+  sub->callback([options, streams, &selected, lhs, rhs, file] {
+    if (file->count() == 0 && (lhs->count() == 0 || rhs->count() == 0)) {
+      throw CLI::RequiredError("LHS and RHS (or --file FILE)");
+    }
     selected = [options, streams] { return run_prove(*options, streams); };
   });
 }
