@@ -9,10 +9,14 @@ Run with Debian's /usr/bin/python3, where python3-sympy installs SymPy:
   sympy_work.py chain METHOD N                 R R^T = I for the intrinsic chain
                                                of N rotations about x, y, z, x, ...
 
+  sympy_work.py file METHOD IDENTITIES.txt      every line `lhs = rhs` of the
+                                               file `derivcheck prove --file` reads
+
 METHOD is `simplify` or `trigsimp`. Every difference must come out as 0: exit
 0 when all do, 1 when one does not (printed), 2 for a usage error.
 """
 
+import re
 import sys
 
 import sympy
@@ -66,12 +70,29 @@ def chain_differences(n):
     return differences_of_gram(intrinsic(paper_work.chain_axes(n), angles))
 
 
+def file_differences(path):
+    """lhs - rhs of every line `lhs = rhs` ('#' comments, blank lines skipped)."""
+    differences = []
+    with open(path, encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            line = line.split("#", 1)[0].strip()
+            if not line:
+                continue
+            lhs, rhs = line.split("=")
+            names = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", line)) - {"sin", "cos", "tan", "sqrt", "pi", "deg"}
+            differences.append((f"line {number}", to_sympy(lhs, names) - to_sympy(rhs, names)))
+    return differences
+
+
 def main(argv):
-    if len(argv) != 4 or argv[1] not in ("paper", "chain") or argv[2] not in ("simplify", "trigsimp"):
+    if len(argv) != 4 or argv[1] not in ("paper", "chain", "file") or argv[2] not in ("simplify", "trigsimp"):
         print(__doc__, file=sys.stderr)
         return 2
     method = sympy.simplify if argv[2] == "simplify" else sympy.trigsimp
-    differences = paper_differences(argv[3]) if argv[1] == "paper" else chain_differences(int(argv[3]))
+    if argv[1] == "file":
+        differences = file_differences(argv[3])
+    else:
+        differences = paper_differences(argv[3]) if argv[1] == "paper" else chain_differences(int(argv[3]))
     failed = [name for name, d in differences if method(d) != 0]
     for name in failed:
         print(f"{argv[2]} did not reduce {name} to 0")
