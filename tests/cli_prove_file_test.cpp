@@ -1,6 +1,7 @@
 // `derivcheck prove --file FILE`: many identities in one process, one verdict
 // a line, positioned errors, exit codes.
 
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -121,6 +122,59 @@ TEST(CliProveFile, UnreadableEmptyAndMisusedAreErrors) {
   // --file with the sides, or neither: usage errors.
   EXPECT_EQ(run_derivcheck({"prove", "x", "x", "--file", dir / "e.txt"}).exit_code, 2);
   EXPECT_EQ(run_derivcheck({"prove"}).exit_code, 2);
+}
+
+TEST(CliProveFile, SameBytesForEveryNumberOfJobs) {
+  const TempDir dir;
+  std::string text = "# mixed verdicts and a bad line\n";
+  for (int k = 0; k < 6; ++k) {
+    text += "sin(x + " + std::to_string(k) + "*y) = sin(x)*cos(" + std::to_string(k) +
+            "*y) + cos(x)*sin(" + std::to_string(k) + "*y)\n";
+    text += "cos(" + std::to_string(k + 2) + "*x) = 1 - sin(x)^2\n";
+    text += "sin(x^" + std::to_string(k + 2) + ") = 0\n";
+  }
+  text += "bad = = line\n";
+  const std::string file = dir.file("ids.txt", text);
+  for (const char* format : {"text", "json"}) {
+    const RunResult one = run_derivcheck({"prove", "--file", file, "--format", format});
+    EXPECT_EQ(one.exit_code, 65) << one.err;
+    for (const char* jobs : {"1", "2", "5"}) {
+      const RunResult many =
+          run_derivcheck({"prove", "--file", file, "--format", format, "--jobs", jobs});
+      EXPECT_EQ(many.exit_code, one.exit_code) << format << " " << jobs;
+      EXPECT_EQ(many.out, one.out) << format << " " << jobs;
+      EXPECT_EQ(many.err, one.err) << format << " " << jobs;
+    }
+  }
+}
+
+TEST(CliProveFile, ACrashedWorkerIsExit70ForItsLineAndTheRestAreDecided) {
+  const TempDir dir;
+  const std::string file =
+      dir.file("ids.txt", "sin(x) = sin(x)\ncos(x)^2 = 1 - sin(x)^2\nsin(2*x) = 2*sin(x)*cos(x)\n");
+  // The test-only binary aborts the worker of task 1 (the second line).
+  ::setenv("DERIVCHECK_TEST_CRASH_TASK", "1", 1);
+  const RunResult r = run_binary(DERIVCHECK_FAULT_BINARY, {"prove", "--file", file, "--jobs", "2"});
+  ::unsetenv("DERIVCHECK_TEST_CRASH_TASK");
+  EXPECT_EQ(r.exit_code, 70);
+  EXPECT_EQ(r.err, "derivcheck: internal error: " + file +
+                       ":2: the worker process deciding this identity was killed by signal 6 "
+                       "(Aborted)\n");
+  EXPECT_EQ(lines_of(r.out), (std::vector<std::string>{
+                                 file + ":1: PROVED: sin(x) = sin(x)",
+                                 file + ":3: PROVED: sin(2*x) = 2*sin(x)*cos(x)",
+                                 "summary: 2 identities: 2 proved, 0 refuted, 0 unproved",
+                             }));
+}
+
+TEST(CliProveFile, JobsMustBeAPositiveNumber) {
+  const TempDir dir;
+  const std::string file = dir.file("ids.txt", "sin(x) = sin(x)\n");
+  for (const char* jobs : {"0", "-1", "two", "4097"}) {
+    const RunResult r = run_derivcheck({"prove", "--file", file, "--jobs", jobs});
+    EXPECT_EQ(r.exit_code, 2) << jobs;
+    EXPECT_EQ(r.err.rfind("--jobs: ", 0), 0u) << r.err;
+  }
 }
 
 TEST(CliIdentityList, SplitsAtTheEqualsSignWithCodePointColumns) {

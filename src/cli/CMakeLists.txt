@@ -5,6 +5,9 @@ add_library(dc_cli STATIC
   limit_options.cpp
   prove_command.cpp
   identity_list.cpp
+  prove_output.cpp
+  prove_file.cpp
+  worker_pool.cpp
   matrix_command.cpp
   matrix_request.cpp
   verify_command.cpp

@@ -110,6 +110,8 @@ ModularCheck not_evaluable(ModularCheck result, std::string reason) {
 
 }  // namespace
 
+void prepare_run_prime() { static_cast<void>(run_field()); }
+
 std::size_t run_prime_choices() { return run_field_choices; }
 
 double survival_bound_log2(std::uint64_t claims, std::uint64_t degree, int points,

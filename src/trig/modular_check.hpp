@@ -40,6 +40,10 @@ struct ModularCheck {
                                          std::uint64_t seed, int points = 4,
                                          Budget* budget = nullptr);
 
+/// Chooses the run's prime now rather than at the first check, so that the
+/// worker processes forked after this share it: one prime per run.
+void prepare_run_prime();
+
 /// How many times this process has chosen the run's prime: 1 once any
 /// modular_check has run, and never more (for the tests of that promise).
 [[nodiscard]] std::size_t run_prime_choices();

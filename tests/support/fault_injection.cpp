@@ -1,5 +1,8 @@
 #include "support/fault_injection.hpp"
 
+#include <optional>
+
+#include "cli/fault_seam.hpp"
 #include "trig/fault_seam.hpp"
 
 namespace dc::trig {
@@ -16,3 +19,16 @@ bool fault_seam::normal_form_says_zero() {
 }
 
 }  // namespace dc::trig
+
+namespace dc::cli {
+namespace {
+// Process-wide on purpose, as above: the task whose worker is to abort.
+std::optional<std::size_t> crashing_task;
+}  // namespace
+
+void testing::crash_worker_of_task(std::size_t task) { crashing_task = task; }
+
+// The definition the worker pool's weak declaration resolves to in test programs.
+bool fault_seam::worker_should_crash(std::size_t task) { return crashing_task == task; }
+
+}  // namespace dc::cli

@@ -4,6 +4,8 @@
 // the modular check and reported as an internal error. This library is linked
 // only into test programs; build/derivcheck has no definition of the hook.
 
+#include <cstddef>
+
 namespace dc::trig::testing {
 
 enum class Fault {
@@ -14,3 +16,10 @@ enum class Fault {
 void inject_fault(Fault fault);
 
 }  // namespace dc::trig::testing
+
+namespace dc::cli::testing {
+
+/// Makes the worker process of task `task` abort (cli/worker_pool.hpp).
+void crash_worker_of_task(std::size_t task);
+
+}  // namespace dc::cli::testing
