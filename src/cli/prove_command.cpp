@@ -1,39 +1,23 @@
-// `derivcheck prove LHS RHS`: decides one identity.
+// `derivcheck prove LHS RHS`: decides one identity; `prove --file FILE`
+// decides one a line (prove_file.cpp).
 
 #include <memory>
 #include <ostream>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/limit_options.hpp"
+#include "cli/prove_output.hpp"
+#include "cli/worker_pool.hpp"
 #include "diag/diagnostic.hpp"
 #include "expr/parser.hpp"
 #include "expr/printer.hpp"
-#include "report/counterexample_json.hpp"
 #include "report/text_writer.hpp"
 #include "trig/decide.hpp"
 
 namespace dc::cli {
 namespace {
-
-struct ProveOptions {
-  std::string lhs;
-  std::string rhs;
-  std::string format = "text";
-  LimitOptions limits;
-};
-
-std::string show(const GiNaC::ex& e, const expr::SymbolTable& symbols) {
-  return expr::print(e, symbols);
-}
-
-std::string show_fraction(const trig::NormalForm& f, const expr::SymbolTable& symbols) {
-  if (f.denominator.is_equal(GiNaC::ex(1))) return show(f.numerator, symbols);
-  return "(" + show(f.numerator, symbols) + ")/(" + show(f.denominator, symbols) + ")";
-}
 
 // "  side conditions: a != 0, b != 0", nothing when there are none.
 void print_conditions(std::ostream& out, const char* label,
@@ -86,29 +70,8 @@ void print_text(std::ostream& out, const trig::IdentityVerdict& v, const ProveOp
   out << (v.verdict() == trig::Verdict::unproved ? "  why: " : "  how: ") << v.reason() << '\n';
 }
 
-nlohmann::json to_json(const trig::IdentityVerdict& v, const ProveOptions& o,
-                       const expr::SymbolTable& symbols) {
-  nlohmann::json j;
-  j["verdict"] = trig::to_string(v.verdict());
-  j["lhs"] = o.lhs;
-  j["rhs"] = o.rhs;
-  j["reason"] = v.reason();
-  j["side_conditions"] = nlohmann::json::array();
-  for (const auto& s : v.side_conditions()) j["side_conditions"].push_back(show(s, symbols));
-  j["radicand_conditions"] = nlohmann::json::array();
-  for (const auto& s : v.radicand_conditions()) {
-    j["radicand_conditions"].push_back(show(s, symbols));
-  }
-  if (const auto& c = v.counterexample()) j["counterexample"] = report::counterexample_json(*c);
-  if (v.left_normal_form() && v.right_normal_form()) {
-    j["normal_forms"] = {{"left", show_fraction(*v.left_normal_form(), symbols)},
-                         {"right", show_fraction(*v.right_normal_form(), symbols)}};
-    if (v.difference()) j["normal_forms"]["difference"] = show(*v.difference(), symbols);
-  }
-  return j;
-}
-
 int run_prove(const ProveOptions& o, Streams streams) {
+  if (!o.file.empty()) return run_prove_file(o, streams);
   expr::SymbolTable symbols;
   expr::Parsed lhs, rhs;
   try {
@@ -127,7 +90,7 @@ int run_prove(const ProveOptions& o, Streams streams) {
   options.work_units = o.limits.work_units;
   const trig::IdentityVerdict verdict = trig::IdentityDecider(options).decide(lhs, rhs);
   if (o.format == "json") {
-    streams.out << to_json(verdict, o, symbols).dump(2) << '\n';
+    streams.out << to_json(verdict, o.lhs, o.rhs, symbols).dump(2) << '\n';
   } else {
     print_text(streams.out, verdict, o, symbols);
   }
@@ -141,13 +104,28 @@ void add_prove_command(CLI::App& app, Streams streams, Action& selected) {
   CLI::App* sub = app.add_subcommand(
       "prove",
       "Decide one identity LHS = RHS: PROVED, REFUTED (with a counterexample) or UNPROVED");
-  sub->add_option("LHS", options->lhs, "Left side, e.g. 'cos(90deg + x)'")->required();
-  sub->add_option("RHS", options->rhs, "Right side, e.g. '-sin(x)'")->required();
+  CLI::Option* lhs = sub->add_option("LHS", options->lhs, "Left side, e.g. 'cos(90deg + x)'");
+  CLI::Option* rhs = sub->add_option("RHS", options->rhs, "Right side, e.g. '-sin(x)'");
+  CLI::Option* file = sub->add_option(
+      "--file", options->file,
+      "Decide every line `lhs = rhs` of FILE ('#' comments, blank lines skipped), one verdict a "
+      "line (JSON lines with --format json); exit 0 only if all are PROVED");
+  lhs->excludes(file);
+  rhs->excludes(file);
+  sub->add_option("--jobs", options->jobs,
+                  "With --file: worker processes deciding the lines (this machine has " +
+                      std::to_string(cpu_count()) +
+                      " CPUs); the output is the same bytes for every N")
+      ->check(CLI::Range(1u, 4096u))
+      ->capture_default_str();
   sub->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   add_limit_options(*sub, options->limits, LimitScope::single_proofs);
-  sub->callback([options, streams, &selected] {
+  sub->callback([options, streams, &selected, lhs, rhs, file] {
+    if (file->count() == 0 && (lhs->count() == 0 || rhs->count() == 0)) {
+      throw CLI::RequiredError("LHS and RHS (or --file FILE)");
+    }
     selected = [options, streams] { return run_prove(*options, streams); };
   });
 }
