@@ -71,7 +71,8 @@ std::string numbers_table(const kernel::StepResult& step, const derivation::Sphe
   return out;
 }
 
-std::string claim_item(const kernel::ClaimResult& c, std::size_t index) {
+std::string claim_item(const kernel::ClaimResult& c, std::size_t index,
+                       const std::vector<kernel::ClaimResult>& siblings) {
   std::string out = "<li data-claim=\"" + std::to_string(index) +
                     "\" tabindex=\"0\" role=\"button\" aria-pressed=\"false\" class=\"claim " +
                     lower(trig::to_string(c.verdict())) + "\">" + verdict_html(c.verdict()) +
@@ -79,9 +80,9 @@ std::string claim_item(const kernel::ClaimResult& c, std::size_t index) {
                     "</span>\n<div class=\"details\">";
   if (const derivation::Claim* m = c.model_claim(); m != nullptr && !m->why.empty())
     out += "<p class=\"why\">Why: " + xml_escape(m->why) + "</p>";
-  if (!c.message().empty())
-    out += "<p class=\"checked\">Checked: " + xml_escape(c.message()) + "</p>";
-  for (const auto& detail : claim_details(c))
+  if (const std::string checked = claim_message(c); !checked.empty())
+    out += "<p class=\"checked\">Checked: " + xml_escape(checked) + "</p>";
+  for (const auto& detail : claim_details(c, siblings))
     out += "<p class=\"detail\">" + xml_escape(detail) + "</p>";
   if (c.counterexample())
     out += "<p class=\"needs-js\">Choosing this claim sets the sliders to the counterexample.</p>";
@@ -134,7 +135,7 @@ std::string step_section(const kernel::StepResult& step, const derivation::Deriv
          (static_svg.empty() ? std::string("<p>(no figure in the paper)</p>") : static_svg) +
          "</div>\n</figure>\n<div class=\"beside\">\n" + numbers_table(step, s, d) +
          "<h3>Claims</h3>\n<ol class=\"claims\">\n";
-  for (std::size_t i = 0; i < step.claims().size(); ++i) out += claim_item(step.claims()[i], i);
+  for (std::size_t i = 0; i < step.claims().size(); ++i) out += claim_item(step.claims()[i], i, step.claims());
   out += "</ol>\n</div>\n</div>\n" + equations(step, s, d) + "</section>\n";
   return out;
 }
