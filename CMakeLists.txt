@@ -12,12 +12,8 @@ option(DERIVCHECK_TESTS "Build the test suite" ON)
 option(DERIVCHECK_BENCH "Build the Google Benchmark programs of bench/ (Debian libbenchmark-dev)" OFF)
 option(DERIVCHECK_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments our code)" OFF)
 
-# GiNaC and CLN ship pkg-config files but no CMake packages (docs/architecture.md, "What we measured about GiNaC").
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
-pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
+include(cmake/Dependencies.cmake)
+include(cmake/BuildSpeed.cmake)
 
 # Every first-party target gets the same warnings through this interface target.
 add_library(dc_warnings INTERFACE)
@@ -60,6 +56,8 @@ add_subdirectory(src/derivation)  # untrusted: the model and the file loader
 add_subdirectory(src/kernel)      # trusted: check(Derivation) -> CheckedDerivation
 add_subdirectory(src/report)      # untrusted: writers of checked results
 add_subdirectory(src/cli)         # untrusted: commands, output, exit codes
+dc_precompile_ginac(dc_expr dc_trig dc_sphere dc_figures dc_methods dc_derivation_model dc_derivation
+                    dc_kernel dc_report dc_cli)
 
 if(DERIVCHECK_TESTS)
   enable_testing()

@@ -19,7 +19,7 @@ target_compile_definitions(derivcheck_bench PRIVATE DERIVCHECK_SOURCE_DIR="${PRO
 
 # Deliberately shares no code with derivcheck: GiNaC only.
 add_executable(naive_normal_form naive_normal_form.cpp)
-target_link_libraries(naive_normal_form PRIVATE PkgConfig::GINAC dc_warnings)
+target_link_libraries(naive_normal_form PRIVATE dc_algebra dc_warnings)
 
 # Runs one process and reports its wall time, CPU time and peak memory; libc
 # only, so that its own resident set does not inflate the child's.

@@ -11,15 +11,15 @@ target_link_libraries(dc_fault_injection PUBLIC dc_trig PRIVATE dc_warnings)
 # form, to show that a disagreement with the modular check is exit 70.
 add_executable(derivcheck_fault_injected support/fault_injected_main.cpp)
 target_link_libraries(derivcheck_fault_injected PRIVATE dc_cli dc_fault_injection dc_warnings)
+dc_static_runtime(derivcheck_fault_injected)
 
 # Helpers every test program links, compiled once (they include GiNaC's
 # headers, which dominate compile time, most of all under the sanitizers).
-find_package(tomlplusplus REQUIRED)
 add_library(dc_test_support STATIC support/test_support.cpp support/derivation_mutants.cpp
                                     support/must_fail_corpus.cpp)
 target_include_directories(dc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dc_test_support PUBLIC dc_cli dc_kernel dc_derivation dc_report dc_fault_injection GTest::gtest
-                      PRIVATE dc_warnings tomlplusplus::tomlplusplus)
+                      PRIVATE dc_warnings dc_toml)
 set(test_paths
   DERIVCHECK_BINARY="$<TARGET_FILE:derivcheck>"
   DERIVCHECK_FAULT_BINARY="$<TARGET_FILE:derivcheck_fault_injected>"
@@ -121,3 +121,11 @@ foreach(case IN ITEMS "kernel;result_maker;dc_report;kernel/check.hpp"
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/internal_headers/${layer}_${header}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/support/internal_headers_not_includable.cmake)
 endforeach()
+
+# With DERIVCHECK_STATIC (the default), the program carries its C++
+# libraries and still starts right (cmake/Dependencies.cmake).
+if(DERIVCHECK_ALGEBRA_STATIC AND NOT DERIVCHECK_SANITIZE)
+  add_test(NAME ProgramLinksItsLibrariesStatically
+           COMMAND ${CMAKE_COMMAND} -DREADELF=${CMAKE_READELF} -DPROGRAM=$<TARGET_FILE:derivcheck>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/static_program.cmake)
+endif()

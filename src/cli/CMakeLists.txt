@@ -21,5 +21,6 @@ target_compile_definitions(dc_cli PRIVATE DERIVCHECK_VERSION="${PROJECT_VERSION}
 
 add_executable(derivcheck main.cpp)
 target_link_libraries(derivcheck PRIVATE dc_cli dc_warnings)
+dc_static_runtime(derivcheck)
 # build/derivcheck is the contract (docs/architecture.md, "The command-line contract"), whatever the generator.
 set_target_properties(derivcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,6 +1,5 @@
 # Untrusted: the model of a derivation file (plain data with positions), and
 # the loader that reads TOML into it. The kernel links only the model.
-find_package(tomlplusplus REQUIRED)
 
 add_library(dc_derivation_model STATIC model.cpp)
 target_include_directories(dc_derivation_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -19,9 +18,10 @@ add_library(dc_derivation STATIC
   schema_reader.cpp
   source_text.cpp
   spherical_reader.cpp
-  substitution_reader.cpp)
+  substitution_reader.cpp
+  toml_library.cpp)
 target_link_libraries(dc_derivation PUBLIC dc_derivation_model dc_diag
-                      PRIVATE dc_io dc_warnings tomlplusplus::tomlplusplus)
+                      PRIVATE dc_io dc_warnings dc_toml)
 # The public header is loader.hpp; the loader's shared declarations live in
 # internal/derivation/, on this target's include path only (same spelling,
 # "derivation/schema_reader.hpp"), and refuse to compile without its

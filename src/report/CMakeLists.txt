@@ -1,11 +1,10 @@
 # Untrusted: the output formats of `derivcheck verify`. Accepts only the
 # kernel's checked results; prints verdicts, never makes them.
-find_package(tinyxml2 REQUIRED)
-
 add_library(dc_report STATIC
   claim_text.cpp
   verification_report.cpp
   xml_text.cpp
+  xml_printer.cpp
   text_writer.cpp
   json_writer.cpp
   counterexample_json.cpp
@@ -28,4 +27,4 @@ add_library(dc_report STATIC
   explain.cpp)
 target_link_libraries(dc_report
   PUBLIC dc_kernel dc_figures dc_diag
-  PRIVATE dc_io dc_warnings nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+  PRIVATE dc_io dc_warnings nlohmann_json::nlohmann_json)

@@ -2,36 +2,34 @@
 
 #include <ostream>
 #include <string>
-#include <tinyxml2.h>
 #include <vector>
 
 #include "report/claim_text.hpp"
+#include "report/xml_printer.hpp"
 #include "report/xml_text.hpp"
 
 namespace dc::report {
 namespace {
-
-using tinyxml2::XMLPrinter;
 
 // 1 for a test that fails, for adding up the failures.
 std::size_t failure(kernel::Verdict verdict) {
   return verdict == kernel::Verdict::proved ? 0U : 1U;
 }
 
-// Every string goes through xml_safe; XMLPrinter escapes & < > " '.
-void attribute(XMLPrinter& xml, const char* name, const std::string& value) {
-  xml.PushAttribute(name, xml_safe(value).c_str());
+// Every string goes through xml_safe; XmlPrinter escapes & < > " '.
+void attribute(XmlPrinter& xml, const char* name, const std::string& value) {
+  xml.attribute(name, xml_safe(value));
 }
 
-void attribute(XMLPrinter& xml, const char* name, std::size_t value) {
-  xml.PushAttribute(name, std::to_string(value).c_str());
+void attribute(XmlPrinter& xml, const char* name, std::size_t value) {
+  xml.attribute(name, std::to_string(value));
 }
 
-void property(XMLPrinter& xml, const char* name, const std::string& value) {
-  xml.OpenElement("property");
+void property(XmlPrinter& xml, const char* name, const std::string& value) {
+  xml.open("property");
   attribute(xml, "name", name);
   attribute(xml, "value", value);
-  xml.CloseElement();
+  xml.close();
 }
 
 std::string failure_text(const std::string& file,
@@ -45,53 +43,53 @@ std::string failure_text(const std::string& file,
 }
 
 // One test case: passing when no claim fails, else a <failure> listing them.
-void test_case(XMLPrinter& xml, const std::string& classname, const std::string& name,
+void test_case(XmlPrinter& xml, const std::string& classname, const std::string& name,
                const std::string& file, kernel::Verdict verdict,
                const std::vector<kernel::ClaimResult>& claims) {
-  xml.OpenElement("testcase");
+  xml.open("testcase");
   attribute(xml, "classname", classname);
   attribute(xml, "name", name);
   const auto failing = failing_claims(claims);
   if (verdict != kernel::Verdict::proved) {
-    xml.OpenElement("failure");
+    xml.open("failure");
     attribute(xml, "type", std::string(trig::to_string(verdict)));
     attribute(xml, "message",
               failing.empty() ? std::string(trig::to_string(verdict))
                               : what_and_message(*failing.front()));
-    xml.PushText(xml_safe(failure_text(file, failing)).c_str());
-    xml.CloseElement();
+    xml.text(xml_safe(failure_text(file, failing)));
+    xml.close();
   }
-  xml.CloseElement();
+  xml.close();
 }
 
-void suite_header(XMLPrinter& xml, const std::string& name, std::size_t tests, std::size_t failures,
+void suite_header(XmlPrinter& xml, const std::string& name, std::size_t tests, std::size_t failures,
                   std::size_t errors) {
-  xml.OpenElement("testsuite");
+  xml.open("testsuite");
   attribute(xml, "name", name);
   attribute(xml, "tests", tests);
   attribute(xml, "failures", failures);
   attribute(xml, "errors", errors);
 }
 
-void derivation_suite(XMLPrinter& xml, const CheckedFile& f) {
+void derivation_suite(XmlPrinter& xml, const CheckedFile& f) {
   const auto& d = f.derivation;
   const bool has_setup = !d.setup().empty();
   const kernel::Verdict setup_verdict = d.setup_verdict();
   std::size_t failures = has_setup ? failure(setup_verdict) : 0;
   for (const auto& s : d.steps()) failures += failure(s.verdict());
   suite_header(xml, f.path, d.steps().size() + (has_setup ? 1U : 0U), failures, 0);
-  xml.OpenElement("properties");
+  xml.open("properties");
   property(xml, "title", d.model().title);
   property(xml, "method", derivation::to_string(d.model().method));
   property(xml, "verdict", trig::to_string(d.verdict()));
-  xml.CloseElement();
+  xml.close();
   if (has_setup) test_case(xml, f.path, "setup", f.path, setup_verdict, d.setup());
   for (const auto& s : d.steps())
     test_case(xml, f.path, step_label(s), f.path, s.verdict(), s.claims());
-  xml.CloseElement();
+  xml.close();
 }
 
-void comparison_suite(XMLPrinter& xml, const VerificationReport& report) {
+void comparison_suite(XmlPrinter& xml, const VerificationReport& report) {
   std::size_t failures = 0;
   for (const auto& c : report.comparisons) failures += failure(c.claim().verdict());
   suite_header(xml, "comparison", report.comparisons.size(), failures, 0);
@@ -101,25 +99,25 @@ void comparison_suite(XMLPrinter& xml, const VerificationReport& report) {
     const std::string file = report.files.empty() ? std::string() : report.files.front().path;
     test_case(xml, "comparison", c.entry(), file, c.claim().verdict(), claims);
   }
-  xml.CloseElement();
+  xml.close();
 }
 
-void load_failure_suite(XMLPrinter& xml, const LoadFailure& f) {
+void load_failure_suite(XmlPrinter& xml, const LoadFailure& f) {
   suite_header(xml, f.path, 1, 0, 1);
-  xml.OpenElement("testcase");
+  xml.open("testcase");
   attribute(xml, "classname", f.path);
   attribute(xml, "name", "load");
-  xml.OpenElement("error");
+  xml.open("error");
   attribute(xml, "type", "bad-input");
   attribute(xml, "message",
             f.diagnostics.empty() ? std::string("bad input") : diag::text_line(f.diagnostics[0]));
   std::string text;
   for (const auto& d : f.diagnostics)
     for (const auto& line : diag::text_lines(d)) text += line + "\n";
-  xml.PushText(xml_safe(text).c_str());
-  xml.CloseElement();
-  xml.CloseElement();
-  xml.CloseElement();
+  xml.text(xml_safe(text));
+  xml.close();
+  xml.close();
+  xml.close();
 }
 
 }  // namespace
@@ -143,9 +141,9 @@ void write_junit(std::ostream& out, const VerificationReport& report) {
   }
   tests += report.load_failures.size();
 
-  XMLPrinter xml;
-  xml.PushDeclaration(R"(xml version="1.0" encoding="UTF-8")");
-  xml.OpenElement("testsuites");
+  XmlPrinter xml;
+  xml.declaration(R"(xml version="1.0" encoding="UTF-8")");
+  xml.open("testsuites");
   attribute(xml, "name", "derivcheck");
   attribute(xml, "tests", tests);
   attribute(xml, "failures", failures);
@@ -153,8 +151,8 @@ void write_junit(std::ostream& out, const VerificationReport& report) {
   for (const auto& f : report.files) derivation_suite(xml, f);
   if (!report.comparisons.empty()) comparison_suite(xml, report);
   for (const auto& f : report.load_failures) load_failure_suite(xml, f);
-  xml.CloseElement();
-  out << xml.CStr();
+  xml.close();
+  out << xml.str();
 }
 
 }  // namespace dc::report

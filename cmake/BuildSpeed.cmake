@@ -1,0 +1,41 @@
+# How the build is kept fast on CI's two cores (README, "Building"). None of
+# this changes what is compiled, only how it is linked and where debug
+# information lives.
+
+# LLVM's lld (Debian's lld, installed by scripts/setup) links a test program
+# in a third of GNU ld's time; GNU ld where lld is missing.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld DERIVCHECK_HAS_LLD)
+if(DERIVCHECK_HAS_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
+# Debug information in a .dwo file beside each object instead of in every
+# program that links it: each of the ~85 test programs otherwise carries
+# 110 MB of the same DWARF, most of the link's time. gdb reads the .dwo
+# files from the build tree.
+option(DERIVCHECK_SPLIT_DWARF "Keep debug information in .dwo files (-gsplit-dwarf)" ON)
+if(DERIVCHECK_SPLIT_DWARF AND NOT DERIVCHECK_FUZZ)
+  add_compile_options(-gsplit-dwarf)
+endif()
+
+# GiNaC's headers take about as long to parse as the rest of a typical
+# source file takes to compile; with DERIVCHECK_PCH each library parses them
+# once, into a precompiled header (dc_precompile_ginac, called in the top
+# CMakeLists.txt for every library that includes them). The asan preset turns
+# it on; the default build leaves it off, because under a precompiled header
+# GCC 12 at -O2 reports false -Warray-bounds, -Wstringop-overflow and
+# -Wrestrict on std::string's operator+ (GCC bug 105651), warnings the
+# default build keeps as errors. Where it is on, those three are off in the
+# libraries, as they are in the test programs (tests/CMakeLists.txt).
+option(DERIVCHECK_PCH "Precompile GiNaC's headers once per library" OFF)
+function(dc_precompile_ginac)
+  if(DERIVCHECK_PCH)
+    foreach(target IN LISTS ARGN)
+      target_precompile_headers(${target} PRIVATE <ginac/ginac.h>)
+      if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+      endif()
+    endforeach()
+  endif()
+endfunction()
