@@ -1,12 +1,11 @@
 # Untrusted: the output formats of `derivcheck verify`. Accepts only the
 # kernel's checked results; prints verdicts, never makes them.
-find_package(tinyxml2 REQUIRED)
-
 add_library(dc_report STATIC
   claim_text.cpp
   claim_message.cpp
   verification_report.cpp
   xml_text.cpp
+  xml_printer.cpp
   text_writer.cpp
   json_writer.cpp
   counterexample_json.cpp
@@ -34,7 +33,7 @@ add_library(dc_report STATIC
   html_mathml.cpp)
 target_link_libraries(dc_report
   PUBLIC dc_kernel dc_figures dc_diag
-  PRIVATE dc_io dc_warnings nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+  PRIVATE dc_io dc_warnings nlohmann_json::nlohmann_json)
 
 # The page's stylesheet and script are files of their own (linted, readable)
 # and embedded at configure time; CMake reruns when they change.
