@@ -13,10 +13,13 @@ endif()
 # Debug information in a .dwo file beside each object instead of in every
 # program that links it: each of the ~85 test programs otherwise carries
 # 110 MB of the same DWARF, most of the link's time. gdb reads the .dwo
-# files from the build tree.
+# files from the build tree. DWARF 4, because Debian 12's valgrind (3.19)
+# gives up on split DWARF 5 ("Possibly corrupted debuginfo file", seen here).
 option(DERIVCHECK_SPLIT_DWARF "Keep debug information in .dwo files (-gsplit-dwarf)" ON)
 if(DERIVCHECK_SPLIT_DWARF AND NOT DERIVCHECK_FUZZ)
-  add_compile_options(-gsplit-dwarf)
+  # Only where the build type asks for debug information: -gdwarf-4 alone
+  # would turn it on in Release.
+  add_compile_options("$<$<CONFIG:Debug,RelWithDebInfo>:-gsplit-dwarf;-gdwarf-4>")
 endif()
 
 # GiNaC's headers take about as long to parse as the rest of a typical

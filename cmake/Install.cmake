@@ -35,17 +35,16 @@ set(CPACK_PACKAGE_DESCRIPTION
     "derivcheck checks every claim of a trigonometric derivation file with an exact normal form, cross-checked modulo a random prime, and renders the verdicts as text, JSON, JUnit, SARIF, GitHub annotations or a report.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/derivcheck")
 set(CPACK_STRIP_FILES ON)
 # Depends follows what the binary really links: dpkg-shlibdeps reads its
-# DT_NEEDED entries, so a static GiNaC/CLN/GMP build depends on libc and
-# libstdc++ alone. Without dpkg-shlibdeps (dpkg-dev), the dynamic build's
-# libraries are named by hand.
+# DT_NEEDED entries, so the static build (cmake/Dependencies.cmake, GiNaC,
+# CLN, GMP and the C++ runtime inside the binary) depends on libc alone.
+# Without dpkg-shlibdeps (dpkg-dev), the libraries are named by hand.
 find_program(DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(DPKG_SHLIBDEPS)
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-elseif(DERIVCHECK_STATIC)
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6, libstdc++6, libgcc-s1")
+elseif(DERIVCHECK_ALGEBRA_STATIC)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6")
 else()
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "libginac11, libcln6, libgmp10, libc6, libstdc++6, libgcc-s1")
 endif()
