@@ -34,7 +34,10 @@ depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
 resolved=$(ldd "$root/usr/bin/derivcheck")
 for library in $(readelf -d "$root/usr/bin/derivcheck" | sed -n 's/.*Shared library: \[\(.*\)\]/\1/p'); do
-  path=$(awk -v lib="$library" '$1 == lib && $2 == "=>" { print $3 }' <<< "$resolved")
+  # "libc.so.6 => /lib/..." for most; the dynamic loader is listed by its
+  # path alone ("/lib64/ld-linux-x86-64.so.2 (0x...)").
+  path=$(awk -v lib="$library" '$1 == lib && $2 == "=>" { print $3 }
+                                $1 ~ "/" lib "$" { print $1 }' <<< "$resolved" | head -n 1)
   [ -n "$path" ] || fail "ldd does not resolve $library"
   package=$( (dpkg -S "$path" || dpkg -S "$(realpath "$path")") 2>/dev/null | head -n 1 | cut -d: -f1)
   [ -n "$package" ] || fail "no installed package holds $library"

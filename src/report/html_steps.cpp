@@ -135,7 +135,8 @@ std::string step_section(const kernel::StepResult& step, const derivation::Deriv
          (static_svg.empty() ? std::string("<p>(no figure in the paper)</p>") : static_svg) +
          "</div>\n</figure>\n<div class=\"beside\">\n" + numbers_table(step, s, d) +
          "<h3>Claims</h3>\n<ol class=\"claims\">\n";
-  for (std::size_t i = 0; i < step.claims().size(); ++i) out += claim_item(step.claims()[i], i, step.claims());
+  for (std::size_t i = 0; i < step.claims().size(); ++i)
+    out += claim_item(step.claims()[i], i, step.claims());
   out += "</ol>\n</div>\n</div>\n" + equations(step, s, d) + "</section>\n";
   return out;
 }

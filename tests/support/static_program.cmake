@@ -3,6 +3,7 @@
 # are inside it), and it starts and checks a claim, which it could not if
 # GiNaC's globals were built after ours (cmake/Dependencies.cmake).
 # Arguments: -DREADELF=... -DPROGRAM=...
+cmake_policy(SET CMP0057 NEW)  # if(... IN_LIST ...)
 
 execute_process(COMMAND ${READELF} -d ${PROGRAM} OUTPUT_VARIABLE dynamic RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
