@@ -113,9 +113,8 @@ void add_prove_command(CLI::App& app, Streams streams, Action& selected) {
   lhs->excludes(file);
   rhs->excludes(file);
   sub->add_option("--jobs", options->jobs,
-                  "With --file: worker processes deciding the lines (this machine has " +
-                      std::to_string(cpu_count()) +
-                      " CPUs); the output is the same bytes for every N")
+                  "With --file: worker processes deciding the lines; the output is the same "
+                  "bytes for every N")
       ->check(CLI::Range(1u, 4096u))
       ->capture_default_str();
   sub->add_option("--format", options->format, "Output format")
