@@ -7,8 +7,10 @@
 # nothing is relocated at load (bench/results.md, "Start-up"), and the binary
 # runs on any machine with the same C library. Where an archive is missing the
 # build says so and links that library dynamically. -DDERIVCHECK_STATIC=OFF
-# is the dynamic build. The sanitizer build keeps the C++ runtime dynamic:
-# AddressSanitizer must replace its operator new and delete.
+# is the dynamic build. The sanitizer and fuzzing builds link dynamically
+# whatever the option says: AddressSanitizer must replace the C++ runtime's
+# operator new and delete, and LeakSanitizer's one suppression
+# (.ci/lsan.supp) names CLN's start-up leak by its shared library.
 
 option(DERIVCHECK_STATIC "Link GiNaC, CLN, GMP and the C++ runtime statically into the programs" ON)
 
@@ -23,7 +25,7 @@ find_package(tomlplusplus REQUIRED)
 # dc_algebra: GiNaC, CLN and GMP, for dc_expr and everything above it.
 add_library(dc_algebra INTERFACE)
 set(DERIVCHECK_ALGEBRA_STATIC OFF)
-if(DERIVCHECK_STATIC)
+if(DERIVCHECK_STATIC AND NOT DERIVCHECK_SANITIZE AND NOT DERIVCHECK_FUZZ)
   find_library(DERIVCHECK_GINAC_ARCHIVE libginac.a HINTS ${GINAC_LIBRARY_DIRS})
   find_library(DERIVCHECK_CLN_ARCHIVE libcln.a HINTS ${CLN_LIBRARY_DIRS})
   find_library(DERIVCHECK_GMP_ARCHIVE libgmp.a)
@@ -58,7 +60,7 @@ target_compile_definitions(dc_toml INTERFACE TOML_HEADER_ONLY=0)
 # The C++ runtime inside a program (derivcheck and its test twin): only where
 # every C++ library it links is an archive, so that one runtime runs in it.
 function(dc_static_runtime target)
-  if(DERIVCHECK_ALGEBRA_STATIC AND NOT DERIVCHECK_SANITIZE)
+  if(DERIVCHECK_ALGEBRA_STATIC)
     target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc)
   endif()
 endfunction()

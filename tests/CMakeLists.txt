@@ -133,7 +133,7 @@ include(install_tests.cmake)  # install, .deb, man page, schema, CI examples (is
 
 # With DERIVCHECK_STATIC (the default), the program carries its C++
 # libraries and still starts right (cmake/Dependencies.cmake).
-if(DERIVCHECK_ALGEBRA_STATIC AND NOT DERIVCHECK_SANITIZE)
+if(DERIVCHECK_ALGEBRA_STATIC)
   add_test(NAME ProgramLinksItsLibrariesStatically
            COMMAND ${CMAKE_COMMAND} -DREADELF=${CMAKE_READELF} -DPROGRAM=$<TARGET_FILE:derivcheck>
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/support/static_program.cmake)
