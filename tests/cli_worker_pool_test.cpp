@@ -1,7 +1,11 @@
 // The worker processes of --jobs (cli/worker_pool.hpp): outcomes in task
-// order whatever the number of workers, a thrown exception and a crashed
-// worker reported for their task only.
+// order whatever the number of workers, two workers running at once, a
+// thrown exception and a crashed worker reported for their task only.
 
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -51,6 +55,38 @@ TEST_F(CliWorkerPool, TasksRunInOtherProcessesWithJobsAboveOne) {
   const auto pid = [](std::size_t) { return std::to_string(::getpid()); };
   for (const TaskOutcome& o : run_in_workers(4, 2, pid)) EXPECT_NE(o.output, parent);
   for (const TaskOutcome& o : run_in_workers(4, 1, pid)) EXPECT_EQ(o.output, parent);
+}
+
+// Task k leaves its pid in `folder`/k and waits for the other task's file.
+// Run one after the other, the first would wait in vain: a minute at most,
+// so a failure is an answer, not a hang.
+std::string meet_the_other_task(const std::filesystem::path& folder, std::size_t k) {
+  const std::string pid = std::to_string(::getpid());
+  std::ofstream(folder / std::to_string(k)) << pid;
+  const auto other = folder / std::to_string(1 - k);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  while (!std::filesystem::exists(other)) {
+    if (std::chrono::steady_clock::now() > deadline) return pid + " alone";
+    ::usleep(1000);
+  }
+  return pid + " met";
+}
+
+TEST_F(CliWorkerPool, TwoWorkersRunAtTheSameTime) {
+  std::string name = (std::filesystem::temp_directory_path() / "derivcheck-workers-XXXXXX");
+  ASSERT_NE(::mkdtemp(name.data()), nullptr);
+  const std::filesystem::path folder = name;
+  const std::vector<TaskOutcome> outcomes =
+      run_in_workers(2, 2, [&](std::size_t k) { return meet_the_other_task(folder, k); });
+  std::filesystem::remove_all(folder);
+  ASSERT_EQ(outcomes.size(), 2u);
+  const std::string parent = std::to_string(::getpid());
+  for (const TaskOutcome& o : outcomes) {
+    EXPECT_EQ(o.status, Status::done);
+    EXPECT_EQ(o.output.substr(o.output.find(' ')), " met") << o.output;
+    EXPECT_NE(o.output.substr(0, o.output.find(' ')), parent);
+  }
+  EXPECT_NE(outcomes[0].output, outcomes[1].output);  // two processes, two pids
 }
 
 TEST_F(CliWorkerPool, AnExceptionIsThatTasksInternalErrorWithAnyNumberOfWorkers) {
