@@ -19,11 +19,15 @@ using ::testing::ElementsAre;
 TEST(DerivationCommonKeys, MissingTopLevelKeysAreReportedAtTheStart) {
   EXPECT_EQ(error_of(replaced(spherical_file, "title = \"Minimal spherical\"\n", "")),
             err("1:1", "the file has no 'title'"));
-  EXPECT_EQ(error_of(replaced(spherical_file,
-                              "[axes]\nnew = [\"x\", \"y\", \"z\"]\nold = "
-                              "[\"x*\", \"y*\", \"z*\"]\n",
-                              "")),
-            err("1:1", "the file has no 'axes'"));
+  // [axes] is optional; without it a target a_ij is the error, at the target.
+  const std::string no_axes = replaced(spherical_file,
+                                       "[axes]\nnew = [\"x\", \"y\", \"z\"]\nold = "
+                                       "[\"x*\", \"y*\", \"z*\"]\n",
+                                       "");
+  EXPECT_EQ(error_of(no_axes),
+            err(at(no_axes, "target = \"a12\"", 9),
+                "target 'a12' is an entry of the rotation matrix, but the file has no [axes]; "
+                "give a side or an angle: target = { side = [\"A\", \"B\"] }"));
 }
 
 TEST(DerivationCommonKeys, FormatMustBeTheInteger1) {

@@ -119,13 +119,14 @@ TEST(DerivationSphericalLoader, PointsAreAnAxisOrARotatedPoint) {
   EXPECT_EQ(error_of(replaced(spherical_file, "\"z\" = { axis = \"z\" }",
                               "\"z\" = { axis = \"z\", rotate = \"x\" }")),
             err("21:21",
-                "point 'z' has both 'axis' and 'rotate'; give either axis, or rotate, "
-                "about and angle"));
+                "point 'z' has both 'axis' and 'rotate'; give one of: axis; rotate, about "
+                "and angle; lat and lon; antipode; pole-of; intersection"));
   EXPECT_EQ(
       error_of(replaced(spherical_file, "\"z\" = { axis = \"z\" }", "\"z\" = { note = \"?\" }")),
       err("21:1",
-          "point 'z' is neither an original axis (axis = \"x\") nor a rotated "
-          "point (rotate, about and angle)"));
+          "point 'z' is neither an original axis (axis = \"x\"), a rotated point (rotate, "
+          "about and angle), a point by latitude and longitude (lat, lon), an antipode, a "
+          "pole (pole-of) nor an intersection"));
   EXPECT_EQ(
       error_of(replaced(spherical_file, "about = \"z*\", angle = 'phi' }", "angle = 'phi' }")),
       err("19:1", "point 'x' has no 'about'"));
@@ -137,7 +138,7 @@ TEST(DerivationSphericalLoader, PointsAreAnAxisOrARotatedPoint) {
                               "\"z\" = { axis = \"z\", colour = 1 }")),
             err("21:21",
                 "unknown key 'colour' in point 'z'; expected one of: axis, rotate, "
-                "about, angle, note"));
+                "about, angle, lat, lon, antipode, pole-of, intersection, note"));
   EXPECT_EQ(error_of(replaced(spherical_file, "\"z\" = { axis = \"z\" }",
                               "\"z\" = { axis = \"z\" }\n\"z z\" = { axis = \"z\" }")),
             err("22:1", "point label 'z z' must be non-empty, without spaces"));

@@ -84,7 +84,15 @@ INSTANTIATE_TEST_SUITE_P(
         Mistake{"cosine-for-sine-in-the-instance.toml", "a11",
                 "instance cos(phi)*sin(kappa) is the right-triangle rule", "cos(phi)*cos(kappa)"},
         Mistake{"omega-for-kappa-in-a-side.toml", "a12", "side xy*' = 90deg - omega",
-                "90deg - kappa"}),
+                "90deg - kappa"},
+        // The worked problems (derivations/worked-*.toml).
+        Mistake{"antipode-keeps-the-latitude.toml", "antipode", "side NQ1 = 90deg - phi1",
+                "90deg + phi1"},
+        Mistake{"hour-angle-supplement.toml", "altitude", "angle ZPX = 180deg - H", "H"},
+        Mistake{"declination-for-polar-distance.toml", "altitude", "side PX = delta",
+                "90deg - delta"},
+        Mistake{"napier-product-as-a-difference.toml", "hypotenuse",
+                "instance cos(a)*cos(b) = cos(a - b)", "cos(a)*cos(b)"}),
     [](const ::testing::TestParamInfo<Mistake>& case_info) {
       std::string name = case_info.param.file;
       name = name.substr(0, name.find('.'));

@@ -77,6 +77,47 @@ TEST_F(SphereConstruction, RejectsBadConstructions) {
   EXPECT_THROW((void)c.point("nowhere"), std::out_of_range);
 }
 
+TEST_F(SphereConstruction, PointsByLatitudeAndLongitudeAreExact) {
+  c.add_lat_lon("P", phi, omega, budget);
+  EXPECT_TRUE(proved(c.point("P")[0], "cos(phi)*cos(omega)"));
+  EXPECT_TRUE(proved(c.point("P")[1], "cos(phi)*sin(omega)"));
+  EXPECT_TRUE(proved(c.point("P")[2], "sin(phi)"));
+  EXPECT_TRUE(proved(dot_of("P", "P"), "1"));
+  // Its arc from the north pole z* is the colatitude.
+  EXPECT_TRUE(proved(dot_of("P", "z*"), "cos(90deg - phi)"));
+  c.add_lat_lon("Q", kappa, omega + GiNaC::Pi / 2, budget);
+  // Two places on meridians 90 degrees apart.
+  EXPECT_TRUE(proved(dot_of("P", "Q"), "sin(phi)*sin(kappa)"));
+  EXPECT_THROW(c.add_lat_lon("P", phi, phi, budget), BadConstruction);
+}
+
+TEST_F(SphereConstruction, TheAntipodeIsTheOppositePoint) {
+  c.add_antipode("-y*'", "y*'", budget);
+  EXPECT_TRUE(proved(dot_of("-y*'", "y*'"), "-1"));
+  EXPECT_TRUE(proved(c.point("-y*'")[2], "-sin(omega)"));
+  EXPECT_THROW(c.add_antipode("q", "nowhere", budget), BadConstruction);
+}
+
+TEST_F(SphereConstruction, PolesAndIntersectionsOnlyWhereTheyAreExact) {
+  // x* and y*' are 90 degrees apart: their cross product is the unit pole z*'.
+  c.add_pole_of("E", "x*", "y*'", budget);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(proved(c.point("E")[i] - c.point("z*'")[i], "0"));
+  // x* and x are not: normalizing needs sqrt(1 - cos^2), outside the fragment.
+  try {
+    c.add_pole_of("F", "x*", "x", budget);
+    ADD_FAILURE() << "a pole that needs a square root was built";
+  } catch (const BadConstruction& e) {
+    EXPECT_NE(std::string(e.what()).find("square roots are outside the kernel's fragment"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(c.has("F"));
+  // The equators of z* and x* cross at right angles, in y* or its antipode.
+  c.add_intersection("G", {"x*", "y*", "y*", "z*"}, budget);
+  EXPECT_TRUE(proved(dot_of("G", "y*"), "1"));
+  EXPECT_THROW(c.add_intersection("H", {"x*", "y*", "x*", "x"}, budget), BadConstruction);
+}
+
 // Each formula of the catalogue holds on a general triangle: C at the north
 // pole, A at polar distance b on the meridian 0, B at polar distance a on the
 // meridian gamma, so that the angle at C is gamma.

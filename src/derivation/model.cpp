@@ -14,4 +14,16 @@ const char* to_string(Method method) {
   return "unknown";
 }
 
+const char* to_string(Quantity::Function function) {
+  switch (function) {
+    case Quantity::Function::cos:
+      return "cos";
+    case Quantity::Function::sin:
+      return "sin";
+    case Quantity::Function::tan:
+      return "tan";
+  }
+  return "cos";
+}
+
 }  // namespace dc::derivation

@@ -55,16 +55,29 @@ struct Angle {
   Expression upper;
 };
 
-/// A point of the construction: one of the original axes, or a point turned
-/// counter-clockwise about another point (as an axis) through an angle.
+/// A point of the construction (docs/derivation-format.md, "Points"): an
+/// original axis, a point turned counter-clockwise about another point (as
+/// an axis) through an angle, a point by latitude and longitude, the
+/// antipode of a point, the pole of a great circle, the intersection of two
+/// great circles, or a vertex of the [triangle] given by two sides and the
+/// included angle.
 struct Point {
   Name name;
-  enum class Kind { axis, rotated } kind = Kind::axis;
-  char axis = 'x';                  ///< Kind::axis: 'x', 'y' or 'z'
-  Name rotate;                      ///< Kind::rotated: the point turned
-  Name about;                       ///< Kind::rotated: the axis of the rotation
-  std::optional<Expression> angle;  ///< Kind::rotated
-  std::string note;                 ///< optional words, e.g. how the label was restored
+  enum class Kind { axis, rotated, lat_lon, antipode, pole_of, intersection, triangle_vertex };
+  Kind kind = Kind::axis;
+  char axis = 'x';                      ///< Kind::axis: 'x', 'y' or 'z'
+  Name rotate;                          ///< Kind::rotated: the point turned; antipode: its point
+  Name about;                           ///< Kind::rotated: the axis of the rotation
+  std::optional<Expression> angle;      ///< Kind::rotated; triangle_vertex: its longitude, if any
+  std::optional<Expression> latitude;   ///< Kind::lat_lon
+  std::optional<Expression> longitude;  ///< Kind::lat_lon
+  /// Kind::triangle_vertex: its side from the first vertex (the north pole),
+  /// so its colatitude.
+  std::optional<Expression> side;
+  /// Kind::pole_of: the two points of the great circle; intersection: two
+  /// pairs, one per great circle.
+  std::vector<Name> through;
+  std::string note;  ///< optional words, e.g. how the label was restored
 };
 
 /// One claim of a step: a side, an angle, a right angle, a pole.
@@ -82,13 +95,35 @@ struct Claim {
   SourcePosition position;          ///< of the claim's table
 };
 
+/// A step's target when it is not an entry of the rotation matrix:
+///   target = { side = ["P1", "P2"], function = "cos" }
+///   target = { angle = ["N", "P1", "P2"], function = "tan" }   (vertex P1)
+struct Quantity {
+  enum class Kind { side, angle };
+  enum class Function { cos, sin, tan };
+  Kind kind = Kind::side;
+  Function function = Function::cos;
+  std::vector<Name> points;  ///< side {A, B}; angle {A, C, B}, vertex C
+  SourcePosition position;   ///< of the target table
+};
+
+/// "cos", "sin", "tan".
+[[nodiscard]] const char* to_string(Quantity::Function function);
+
 /// One step of a spherical derivation: eqs. (3) to (11) of the paper.
 struct SphericalStep {
   Name id;
-  std::string equation;        ///< as printed in the paper: "(3)"
-  std::optional<int> figure;   ///< the paper's figure number
-  Name target;                 ///< "a11" ... "a33"
-  std::array<Name, 2> arc;     ///< the arc whose cosine is the target
+  std::string equation;       ///< as printed in the paper: "(3)"
+  std::optional<int> figure;  ///< the paper's figure number
+  /// "a11" ... "a33"; for a quantity target, its label ("cos P1P2").
+  Name target;
+  /// A side or angle of the construction as the target, rather than a_ij.
+  std::optional<Quantity> quantity;
+  /// The arc whose cosine the rule gives: the target entry's (the `arc`
+  /// key), the target side, or the side opposite a target angle.
+  std::array<Name, 2> arc;
+  /// Earlier steps (by id) whose results this step rests on, in file order.
+  std::vector<Name> uses;
   std::vector<Name> triangle;  ///< the triangle's vertices, labels restored
   std::string transcribed;     ///< the label as the damaged transcription has it
   std::vector<Claim> claims;
@@ -191,6 +226,9 @@ struct Derivation {
   SourcePosition derives_position;  ///< of the `derives` array
 
   // spherical
+  /// Whether the file has [axes]: it derives the rotation matrix, and its
+  /// steps may target a_ij. Without it every target is a side or angle.
+  bool has_axes = true;
   std::array<Name, 3> new_axes;  ///< rows of the matrix: x, y, z
   std::array<Name, 3> old_axes;  ///< columns: x*, y*, z*
   std::vector<Point> points;

@@ -15,6 +15,7 @@ add_library(dc_kernel STATIC
   spherical.cpp
   spherical_rules.cpp
   spherical_suggestions.cpp
+  spherical_targets.cpp
   substitution.cpp)
 target_link_libraries(dc_kernel PUBLIC dc_sphere dc_methods dc_derivation_model PRIVATE dc_warnings)
 # The public headers are check.hpp and results.hpp; the others live in

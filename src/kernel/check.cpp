@@ -31,13 +31,16 @@ CheckedDerivation check(std::shared_ptr<const derivation::Derivation> model,
         std::array<std::array<std::optional<GiNaC::ex>, 3>, 3> matrix;
         detail::EntryLedger ledger(*model);
         for (const auto& s : model->spherical_steps) {
-          steps.push_back(checker.check_step(s, ledger.record(s.id, checker.derived_entry(s))));
-          if (ledger.last_was_first()) {
+          // A side or angle target is no entry of the matrix.
+          std::optional<ClaimResult> entry;
+          if (!s.quantity) entry = ledger.record(s.id, checker.derived_entry(s));
+          steps.push_back(checker.check_step(s, std::move(entry), steps));
+          if (!s.quantity && ledger.last_was_first()) {
             matrix[static_cast<std::size_t>(s.target.text[1] - '1')]
                   [static_cast<std::size_t>(s.target.text[2] - '1')] = s.result.value;
           }
         }
-        setup.push_back(ledger.coverage());
+        if (model->has_axes) setup.push_back(ledger.coverage());
         CheckedDerivation d =
             detail::ResultMaker::derivation(model, std::move(setup), std::move(steps), matrix);
         detail::ResultMaker::set_construction(d, checker.construction(),

@@ -30,19 +30,37 @@ void require_entry(const Name& target, char letter, const std::string& where) {
 void check_spherical(const derivation::Derivation& d) {
   std::set<std::string> points;
   for (const auto& p : d.points) {
-    if (p.kind == derivation::Point::Kind::rotated && !p.angle) {
+    using Kind = derivation::Point::Kind;
+    if (p.kind == Kind::rotated && !p.angle) {
       malformed("point '" + p.name.text + "' is rotated by no angle");
+    }
+    if ((p.kind == Kind::lat_lon && (!p.latitude || !p.longitude)) ||
+        (p.kind == Kind::triangle_vertex && !p.side) ||
+        (p.kind == Kind::pole_of && p.through.size() != 2) ||
+        (p.kind == Kind::intersection && p.through.size() != 4)) {
+      malformed("point '" + p.name.text + "' lacks what its kind needs");
     }
     points.insert(p.name.text);
   }
   const auto require_point = [&](const Name& n, const std::string& where) {
     if (points.count(n.text) == 0) malformed(where + " names the unknown point '" + n.text + "'");
   };
-  for (const auto& axis : d.new_axes) require_point(axis, "the new axes");
-  for (const auto& axis : d.old_axes) require_point(axis, "the old axes");
+  if (d.has_axes) {
+    for (const auto& axis : d.new_axes) require_point(axis, "the new axes");
+    for (const auto& axis : d.old_axes) require_point(axis, "the old axes");
+  }
   for (const auto& s : d.spherical_steps) {
     const std::string where = "step '" + s.id.text + "'";
-    require_entry(s.target, 'a', where + " target");
+    if (!s.quantity) {
+      if (!d.has_axes) malformed(where + " targets an entry in a file without axes");
+      require_entry(s.target, 'a', where + " target");
+    } else if (s.quantity->points.size() !=
+               (s.quantity->kind == derivation::Quantity::Kind::side ? 2U : 3U)) {
+      malformed(where + " has a target of " + std::to_string(s.quantity->points.size()) +
+                " points");
+    }
+    for (const auto& p : s.quantity ? s.quantity->points : std::vector<Name>{})
+      require_point(p, where + " target");
     for (const auto& p : s.arc) require_point(p, where + " arc");
     if (s.triangle.size() != 3) {
       malformed(where + " has a triangle of " + std::to_string(s.triangle.size()) + " vertices");

@@ -95,6 +95,21 @@ enum class FindingKind {
   between_claimed,        ///< points {A, B}; `claimed` the step's AB, `given` the
                           ///< arc implied (equal or not)
   rule_instance,          ///< the instance against the rule applied: `instance`
+  target_vertex,          ///< points {C, X}: the target angle's vertex C against the
+                          ///< triangle's vertex X opposite the arc (proved when equal)
+  target_angle_cosine,    ///< points {A, C, B}: `claimed` (the result) sin CA sin CB
+                          ///< against N = `given`; `sides` = CA, CB
+  target_from_value,      ///< points of the target; `label` its function; `sides`
+                          ///< {its value, proved}; `claimed` the result against
+                          ///< `given` = the function of the value
+  target_value_unknown,   ///< points of the target; `label` its function: the value
+                          ///< of the side (angle) is not known as a linear angle
+  target_angle_sides,     ///< points {A, C, B}: a side CA or CB is not known as a
+                          ///< linear angle, so cos C is not decided
+  rule_for_target,        ///< `label` the rule: it gives the cosine of a side (the law
+                          ///< of cosines also of an angle), not this target
+  uses_step,              ///< `label` the step used, `detail` its verdict
+                          ///< ("PROVED", ...; empty when no such earlier step)
 };
 
 /// A claimed value's range over the declared box, in units of pi.
@@ -128,6 +143,9 @@ struct RuleInstance {
   std::vector<std::string> points;
   std::vector<GiNaC::ex> inputs;
   std::optional<GiNaC::ex> expected;  ///< what the rule gives
+  /// The law of cosines read for the angle C: cos C = (cos AB - cos CA cos
+  /// CB) / (sin CA sin CB); inputs CA, CB, AB.
+  bool for_angle = false;
 };
 
 struct Finding {

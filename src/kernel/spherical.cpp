@@ -6,6 +6,7 @@
 
 #include "kernel/spherical.hpp"
 
+#include <algorithm>
 #include <optional>
 
 #include "kernel/corrections.hpp"
@@ -59,11 +60,7 @@ std::vector<ClaimResult> SphericalChecker::build() {
   try {
     for (const auto& p : model_.points) {
       where = p.name.position;
-      if (p.kind == derivation::Point::Kind::axis) {
-        construction_.add_axis(p.name.text, p.axis);
-      } else {
-        construction_.add_rotated(p.name.text, p.rotate.text, p.about.text, p.angle->value, budget);
-      }
+      add_point(p, budget);
     }
   } catch (const sphere::BadConstruction& e) {
     failure = e.what();
@@ -74,9 +71,17 @@ std::vector<ClaimResult> SphericalChecker::build() {
   }
   const std::string what = "construction of " + std::to_string(model_.points.size()) + " points";
   if (failure.empty()) {
+    Finding built = finding(FindingKind::construction_built);
+    // "rotations" when every point is an axis or a rotation of one.
+    const bool rotations =
+        std::all_of(model_.points.begin(), model_.points.end(), [](const auto& p) {
+          return p.kind == derivation::Point::Kind::axis ||
+                 p.kind == derivation::Point::Kind::rotated;
+        });
+    if (rotations) built.label = "rotations";
     setup.push_back(ResultMaker::claim(
         what, ClaimKind::setup, model_.points.empty() ? where : model_.points.front().name.position,
-        Verdict::proved, finding(FindingKind::construction_built)));
+        Verdict::proved, std::move(built)));
     built_ = true;
   } else {
     construction_failure_ = failure;
@@ -92,6 +97,37 @@ std::vector<ClaimResult> SphericalChecker::build() {
   }
   reference_ = reference_matrix(context_, setup);
   return setup;
+}
+
+void SphericalChecker::add_point(const derivation::Point& p, trig::Budget& budget) {
+  using Kind = derivation::Point::Kind;
+  switch (p.kind) {
+    case Kind::axis:
+      construction_.add_axis(p.name.text, p.axis);
+      return;
+    case Kind::rotated:
+      construction_.add_rotated(p.name.text, p.rotate.text, p.about.text, p.angle->value, budget);
+      return;
+    case Kind::lat_lon:
+      construction_.add_lat_lon(p.name.text, p.latitude->value, p.longitude->value, budget);
+      return;
+    case Kind::triangle_vertex:
+      // Its side from the first vertex (the north pole) is its colatitude.
+      construction_.add_lat_lon(p.name.text, right_angle - p.side->value,
+                                p.angle ? p.angle->value : ex(0), budget);
+      return;
+    case Kind::antipode:
+      construction_.add_antipode(p.name.text, p.rotate.text, budget);
+      return;
+    case Kind::pole_of:
+      construction_.add_pole_of(p.name.text, p.through[0].text, p.through[1].text, budget);
+      return;
+    case Kind::intersection:
+      construction_.add_intersection(
+          p.name.text, {p.through[0].text, p.through[1].text, p.through[2].text, p.through[3].text},
+          budget);
+      return;
+  }
 }
 
 // Dot and triple products of built points are small (the points are built
@@ -307,8 +343,9 @@ ClaimResult SphericalChecker::check_pole(const Claim& c) const {
 }
 
 StepResult SphericalChecker::check_step(const SphericalStep& s,
-                                        std::optional<ClaimResult> structure) const {
-  StepResult result = check_claims(s, std::move(structure));
+                                        std::optional<ClaimResult> structure,
+                                        const std::vector<StepResult>& earlier) const {
+  StepResult result = check_claims(s, std::move(structure), earlier);
   ResultMaker::set_model_step(result, s);
   InstanceRewrites chain = rewrite_instance(context_, s.instance.value);
   ResultMaker::set_rewrites(result, std::move(chain.rewrites), std::move(chain.rewritten));
@@ -316,7 +353,8 @@ StepResult SphericalChecker::check_step(const SphericalStep& s,
 }
 
 StepResult SphericalChecker::check_claims(const SphericalStep& s,
-                                          std::optional<ClaimResult> structure) const {
+                                          std::optional<ClaimResult> structure,
+                                          const std::vector<StepResult>& earlier) const {
   std::vector<ClaimResult> claims;
   if (structure) claims.push_back(std::move(*structure));
   const std::string result_text = context_.show(s.result.value);
@@ -328,23 +366,28 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
                              std::move(claims));
   }
   // Structure: the arc is the target's, and a side of the triangle.
-  const int row = s.target.text[1] - '1';
-  const int column = s.target.text[2] - '1';
-  const std::string& new_axis = model_.new_axes[static_cast<std::size_t>(row)].text;
-  const std::string& old_axis = model_.old_axes[static_cast<std::size_t>(column)].text;
   const std::string& a = s.arc[0].text;
   const std::string& b = s.arc[1].text;
-  const bool arc_fits = same_pair(a, b, new_axis, old_axis);
-  Finding target_finding = finding(FindingKind::target_arc, {a, b, new_axis, old_axis});
-  target_finding.label = s.target.text;
-  ClaimResult target = ResultMaker::claim(
-      "arc " + arc_label(a, b) + " is the target " + s.target.text, ClaimKind::structure,
-      s.arc[0].position, arc_fits ? Verdict::proved : Verdict::refuted, std::move(target_finding));
-  if (!arc_fits) {
-    if (auto fix = suggest_target(s))
-      ResultMaker::set_suggestion(target, suggestion(Suggestion::Field::target, {}, {}, *fix));
+  std::string new_axis, old_axis;
+  std::size_t row = 0, column = 0;
+  if (!s.quantity) {
+    row = static_cast<std::size_t>(s.target.text[1] - '1');
+    column = static_cast<std::size_t>(s.target.text[2] - '1');
+    new_axis = model_.new_axes[row].text;
+    old_axis = model_.old_axes[column].text;
+    const bool arc_fits = same_pair(a, b, new_axis, old_axis);
+    Finding target_finding = finding(FindingKind::target_arc, {a, b, new_axis, old_axis});
+    target_finding.label = s.target.text;
+    ClaimResult target = ResultMaker::claim(
+        "arc " + arc_label(a, b) + " is the target " + s.target.text, ClaimKind::structure,
+        s.arc[0].position, arc_fits ? Verdict::proved : Verdict::refuted,
+        std::move(target_finding));
+    if (!arc_fits) {
+      if (auto fix = suggest_target(s))
+        ResultMaker::set_suggestion(target, suggestion(Suggestion::Field::target, {}, {}, *fix));
+    }
+    claims.push_back(std::move(target));
   }
-  claims.push_back(std::move(target));
   std::vector<std::string> others;
   for (const auto& v : s.triangle)
     if (v.text != a && v.text != b) others.push_back(v.text);
@@ -370,6 +413,7 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
     }
     ResultMaker::set_model_claim(claims.back(), c);
   }
+  if (s.quantity) check_quantity_structure(s, in_triangle ? others.front() : "", claims);
   if (in_triangle) check_rule(s, a, b, others.front(), claims);
 
   const std::string instance_text = context_.show(s.instance.value);
@@ -383,16 +427,21 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
     if (auto fix = suggest_result(s)) ResultMaker::set_suggestion(simplification, *fix);
   }
   claims.push_back(std::move(simplification));
-  const ex cosine = dot(new_axis, old_axis);
-  Finding gives = finding(FindingKind::construction_gives, {new_axis, old_axis});
-  gives.claimed = s.result.value;
-  gives.given = cosine;
-  claims.push_back(ResultMaker::claim(
-      "result = cos " + arc_label(new_axis, old_axis) + " in the construction", ClaimKind::geometry,
-      s.result.position, context_.decide(s.result, cosine), std::move(gives)));
-  claims.push_back(reference_claim(context_, reference_, s.target.text,
-                                   static_cast<std::size_t>(row), static_cast<std::size_t>(column),
-                                   s.result.value, s.result.position));
+  if (s.quantity) {
+    claims.push_back(quantity_gives(s));
+  } else {
+    const ex cosine = dot(new_axis, old_axis);
+    Finding gives = finding(FindingKind::construction_gives, {new_axis, old_axis});
+    gives.claimed = s.result.value;
+    gives.given = cosine;
+    claims.push_back(
+        ResultMaker::claim("result = cos " + arc_label(new_axis, old_axis) + " in the construction",
+                           ClaimKind::geometry, s.result.position,
+                           context_.decide(s.result, cosine), std::move(gives)));
+    claims.push_back(reference_claim(context_, reference_, s.target.text, row, column,
+                                     s.result.value, s.result.position));
+  }
+  for (ClaimResult& c : uses_claims(s, earlier)) claims.push_back(std::move(c));
   return ResultMaker::step(s.id.text, s.equation, s.target.text, result_text, s.position,
                            std::move(claims));
 }

@@ -79,6 +79,34 @@ void SphericalChecker::check_rule(const SphericalStep& s, const std::string& a,
                                         s.rule.position, Verdict::unproved, f));
     return;
   }
+  if (s.quantity && (s.quantity->kind != derivation::Quantity::Kind::side ||
+                     s.quantity->function != derivation::Quantity::Function::cos)) {
+    // The law of cosines also gives an angle's cosine from the three sides;
+    // the sine and tangent rules come with the rule catalogue.
+    const bool angle_cosine = s.quantity->kind == derivation::Quantity::Kind::angle &&
+                              s.quantity->function == derivation::Quantity::Function::cos;
+    if (angle_cosine && *rule == sphere::Rule::law_of_cosines) {
+      const auto s1 = side(vertex, a), s2 = side(vertex, b), opposite = side(a, b);
+      if (!s1 || !s2) {
+        instance_claim(without_input(Outcome::missing_side, {vertex, !s1 ? a : b}));
+      } else if (!opposite) {
+        instance_claim(without_input(Outcome::missing_side, {a, b}));
+      } else {
+        RuleInstance r = without_input(Outcome::differs, {vertex, a, b});
+        r.inputs = {*s1, *s2, *opposite};
+        r.expected = sphere::law_of_cosines_angle(*s1, *s2, *opposite);
+        r.for_angle = true;
+        instance_claim(std::move(r));
+      }
+      return;
+    }
+    Finding f = finding(FindingKind::rule_for_target);
+    f.label = s.rule.text;
+    claims.push_back(ResultMaker::claim("rule " + s.rule.text + " gives " + s.target.text,
+                                        ClaimKind::instance, s.rule.position, Verdict::unproved,
+                                        std::move(f)));
+    return;
+  }
   switch (*rule) {
     case sphere::Rule::right_triangle: {
       const trig::IdentityVerdict v = context_.decide(dot(a, b), dot(vertex, a) * dot(vertex, b));

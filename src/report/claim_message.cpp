@@ -77,6 +77,12 @@ std::string instance_text(const RuleInstance& r, const Printer& print) {
             ", " + arc(p[0], p[2]) + " = " + print.angle(r.inputs[1]);
       break;
     case sphere::Rule::law_of_cosines:
+      if (r.for_angle) {
+        how = "cos A = (cos a - cos b cos c) / (sin b sin c) with " + arc(p[0], p[1]) + " = " +
+              print.angle(r.inputs[0]) + ", " + arc(p[0], p[2]) + " = " + print.angle(r.inputs[1]) +
+              ", " + arc(p[1], p[2]) + " = " + print.angle(r.inputs[2]);
+        break;
+      }
       how = "cos a = cos b cos c + sin b sin c cos A with " + arc(p[0], p[1]) + " = " +
             print.angle(r.inputs[0]) + ", " + arc(p[0], p[2]) + " = " + print.angle(r.inputs[1]) +
             ", angle " + print.angle(r.inputs[2]);
@@ -103,7 +109,10 @@ std::string body(const Finding& f, const Printer& print) {
     case FindingKind::note:
       return f.note;
     case FindingKind::construction_built:
-      return "every point built exactly as a unit vector by rotations (Rodrigues' formula)";
+      return f.label == "rotations"
+                 ? "every point built exactly as a unit vector by rotations (Rodrigues' formula)"
+                 : "every point built exactly as a unit vector from its definition (axes, "
+                   "rotations, latitude and longitude, antipodes, unit cross products)";
     case FindingKind::construction_failed:
       return "the construction could not be built: " + f.detail;
     case FindingKind::construction_missing:
@@ -194,6 +203,39 @@ std::string body(const Finding& f, const Printer& print) {
                        ", not " + print.angle(*f.given);
     case FindingKind::rule_instance:
       return instance_text(*f.instance, print);
+    case FindingKind::target_vertex:
+      return p[1].empty() ? "the triangle has no vertex opposite the arc"
+                          : "the vertex opposite the arc is " + p[1] +
+                                (p[0] == p[1] ? "" : ", not the target's vertex " + p[0]);
+    case FindingKind::target_angle_cosine:
+      return print.show(*f.claimed) + " sin " + arc(p[1], p[0]) + " sin " + arc(p[1], p[2]) + " (" +
+             arc(p[1], p[0]) + " = " + print.angle(f.sides[0]) + ", " + arc(p[1], p[2]) + " = " +
+             print.angle(f.sides[1]) + ") against " + angle_numerator(p);
+    case FindingKind::target_from_value:
+      return (p.size() == 2 ? "the side " + arc(p[0], p[1]) : "the angle " + p[0] + p[1] + p[2]) +
+             " is " + print.angle(f.sides[0]) + " (proved), so the result must be " +
+             print.show(*f.given);
+    case FindingKind::target_value_unknown:
+      return "the " + f.label + " of " +
+             (p.size() == 2 ? "the side " + arc(p[0], p[1]) : "the angle " + p[0] + p[1] + p[2]) +
+             " needs its value as a proved linear angle (claim it in the step); from the cosine "
+             "alone it is sqrt(1 - cos^2), and square roots are outside the kernel's fragment";
+    case FindingKind::target_angle_sides:
+      return "the angle at " + p[1] + " has the cosine (" + angle_numerator(p) + ") / (sin " +
+             arc(p[1], p[0]) + " sin " + arc(p[1], p[2]) +
+             "), decided only when both sides are known as linear angles (claim and prove "
+             "them); their sines are square roots otherwise, outside the kernel's fragment";
+    case FindingKind::rule_for_target:
+      return "the rule " + f.label +
+             " gives the cosine of a side (the law of cosines also the cosine of an angle), not "
+             "this target; sine and tangent rules (Napier's, the law of sines) are not in the "
+             "catalogue yet";
+    case FindingKind::uses_step:
+      if (f.detail.empty()) return "no earlier step '" + f.label + "'";
+      return f.detail == std::string("PROVED")
+                 ? "step '" + f.label + "' is PROVED"
+                 : "follows from step '" + f.label + "', which is " + f.detail +
+                       ": this step is not proved until that one is";
   }
   return f.note;
 }

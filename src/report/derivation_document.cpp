@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 
+#include "expr/printer.hpp"
 #include "kernel/check.hpp"
 #include "report/claim_text.hpp"
 #include "report/notation.hpp"
@@ -184,10 +185,16 @@ void construction(Document& doc, const kernel::CheckedDerivation& checked) {
       definition = {text("(not built: " + checked.construction_failure() + ")")};
     } else if (p.kind == derivation::Point::Kind::axis) {
       definition = {text(std::string("the original ") + p.axis + "-axis")};
-    } else {
+    } else if (p.kind == derivation::Point::Kind::rotated) {
       definition = {math(label_latex(p.rotate.text)), text(" turned about "),
                     math(label_latex(p.about.text)), text(" by "),
                     math(latex_angle(p.angle->value, *d.symbols))};
+    } else {
+      definition = {text(point_words(p, [&](const GiNaC::ex& e) {
+        expr::PrintOptions angle;
+        angle.as_angle = true;
+        return expr::print(e, *d.symbols, angle);
+      }))};
     }
     std::string coordinates;
     if (c.has(p.name.text)) {
@@ -242,13 +249,25 @@ void direction_cosines(Document& doc, const Derivation& d) {
   });
 }
 
+// The target in LaTeX: a_ij, or the function of a side or angle.
+std::string target_latex(const derivation::SphericalStep& s) {
+  if (!s.quantity) return entry_latex(s.target.text);
+  const auto& p = s.quantity->points;
+  const std::string function = std::string("\\") + derivation::to_string(s.quantity->function);
+  if (s.quantity->kind == derivation::Quantity::Kind::side)
+    return function + " " + arc_latex(p[0].text, p[1].text);
+  return function + " \\angle " + label_latex(p[0].text) + label_latex(p[1].text) +
+         label_latex(p[2].text);
+}
+
 void step_section(Document& doc, const CheckedFile& file, const StepResult& result) {
   const derivation::SphericalStep& s = *result.spherical_step();
   const Derivation& d = file.derivation.model();
   const expr::SymbolTable& symbols = *d.symbols;
   Paragraph heading{
       text("Eq. " + s.equation + ": "),
-      math(entry_latex(s.target.text) + " = \\cos " + arc_latex(s.arc[0].text, s.arc[1].text))};
+      math(s.quantity ? target_latex(s)
+                      : target_latex(s) + " = \\cos " + arc_latex(s.arc[0].text, s.arc[1].text))};
   if (result.verdict() != Verdict::proved) {
     heading.push_back(text(" — "));
     heading.push_back(verdict_span(result.verdict()));
@@ -264,10 +283,15 @@ void step_section(Document& doc, const CheckedFile& file, const StepResult& resu
     triangle.push_back(code(s.transcribed));
     triangle.push_back(text("; the labels are restored from the geometry)"));
   }
-  triangle.push_back(text("; the target is the side "));
-  triangle.push_back(math(arc_latex(s.arc[0].text, s.arc[1].text)));
-  triangle.push_back(text(", whose cosine is "));
-  triangle.push_back(math(entry_latex(s.target.text)));
+  if (s.quantity) {
+    triangle.push_back(text("; the target is "));
+    triangle.push_back(math(target_latex(s)));
+  } else {
+    triangle.push_back(text("; the target is the side "));
+    triangle.push_back(math(arc_latex(s.arc[0].text, s.arc[1].text)));
+    triangle.push_back(text(", whose cosine is "));
+    triangle.push_back(math(entry_latex(s.target.text)));
+  }
   triangle.push_back(text("."));
   doc.paragraph(std::move(triangle));
   if (!s.text.empty()) doc.quote({text(s.text)});
@@ -290,8 +314,7 @@ void step_section(Document& doc, const CheckedFile& file, const StepResult& resu
   doc.display_math({rule_formula(s.rule.text)});
   doc.paragraph({text("Applied to the claims, as the paper writes it:")});
   const Simplification simplification = simplification_of(result);
-  std::vector<std::string> chain{entry_latex(s.target.text) +
-                                 " &= " + latex(s.instance.value, symbols)};
+  std::vector<std::string> chain{target_latex(s) + " &= " + latex(s.instance.value, symbols)};
   if (!simplification.rewrites.empty() &&
       latex(simplification.rewritten, symbols) != latex(s.result.value, symbols)) {
     chain.push_back("&= " + latex(simplification.rewritten, symbols));

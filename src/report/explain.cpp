@@ -5,6 +5,7 @@
 #include "expr/printer.hpp"
 #include "report/claim_text.hpp"
 #include "report/figure_specs.hpp"
+#include "report/notation.hpp"
 #include "report/simplification.hpp"
 
 namespace dc::report {
@@ -30,10 +31,7 @@ const derivation::Point* point_named(const Derivation& d, const std::string& nam
 std::string definition(const Derivation& d, const std::string& name) {
   const auto* p = point_named(d, name);
   if (p == nullptr) return "?";
-  if (p->kind == derivation::Point::Kind::axis)
-    return std::string("the original ") + p->axis + "-axis";
-  return p->rotate.text + " turned about " + p->about.text + " by " +
-         show_angle(p->angle->value, d);
+  return point_words(*p, [&](const GiNaC::ex& e) { return show_angle(e, d); });
 }
 
 std::string rule_words(const std::string& rule) {
@@ -90,17 +88,30 @@ std::string explain_step(const kernel::CheckedDerivation& checked, std::size_t i
   const Derivation& d = checked.model();
   const auto& r = checked.steps()[index];
   const auto& s = *r.spherical_step();
-  const std::size_t row = static_cast<std::size_t>(s.target.text[1] - '1');
-  const std::size_t column = static_cast<std::size_t>(s.target.text[2] - '1');
   std::string out;
-  out += "Eq. " + s.equation + ": " + s.target.text + " = cos " + s.arc[0].text + s.arc[1].text;
-  if (s.figure) out += "   (Fig. " + std::to_string(*s.figure) + ")";
-  out += "\n\n";
-  out += "The target " + s.target.text + " is the cosine of the angle between the new axis " +
-         d.new_axes[row].text + " and the old axis " + d.old_axes[column].text + ": the side " +
-         s.arc[0].text + s.arc[1].text + " of the spherical triangle ";
-  for (const auto& v : s.triangle) out += v.text + " ";
-  out += "(a side is measured by the angle it subtends at the centre).\n\n";
+  if (s.quantity) {
+    out += "Eq. " + s.equation + ": " + s.target.text;
+    if (s.figure) out += "   (Fig. " + std::to_string(*s.figure) + ")";
+    out += "\n\nThe target is the " + s.target.text.substr(0, 3) + " of the " +
+           (s.quantity->kind == derivation::Quantity::Kind::side
+                ? "side " + s.arc[0].text + s.arc[1].text
+                : "angle at " + s.quantity->points[1].text) +
+           " of the spherical triangle ";
+    for (const auto& v : s.triangle) out += v.text + " ";
+    out += "(a side is measured by the angle it subtends at the centre).\n\n";
+  } else {
+    const std::size_t row = static_cast<std::size_t>(s.target.text[1] - '1');
+    const std::size_t column = static_cast<std::size_t>(s.target.text[2] - '1');
+    out += "Eq. " + s.equation + ": " + s.target.text + " = cos " + s.arc[0].text + s.arc[1].text;
+    if (s.figure) out += "   (Fig. " + std::to_string(*s.figure) + ")";
+    out += "\n\n";
+    out += "The target " + s.target.text + " is the cosine of the angle between the new axis " +
+           d.new_axes[row].text + " and the old axis " + d.old_axes[column].text + ": the side " +
+           s.arc[0].text + s.arc[1].text + " of the spherical triangle ";
+    for (const auto& v : s.triangle) out += v.text + " ";
+    out += "(a side is measured by the angle it subtends at the centre).\n\n";
+  }
+  for (const auto& used : s.uses) out += "It uses the result of step '" + used.text + "'.\n\n";
 
   out += "The triangle joins:\n";
   for (const auto& v : s.triangle) out += "  " + v.text + " = " + definition(d, v.text) + "\n";

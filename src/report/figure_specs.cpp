@@ -25,7 +25,11 @@ bool same_pair(const std::string& a, const std::string& b, const std::string& p,
 
 figures::Figure construction_figure(const derivation::Derivation& d) {
   figures::Figure f;
-  f.title = "Fig. 1. The original axes and the three rotations";
+  const bool rotations = std::any_of(d.points.begin(), d.points.end(), [](const auto& p) {
+    return p.kind == derivation::Point::Kind::rotated;
+  });
+  f.title = rotations ? "Fig. 1. The original axes and the three rotations"
+                      : "Fig. 1. The points of the construction";
   for (const auto& p : d.points) {
     add_point(f, p.name.text);
     if (p.kind != derivation::Point::Kind::rotated) continue;
@@ -33,7 +37,8 @@ figures::Figure construction_figure(const derivation::Derivation& d) {
       f.equators.push_back(p.about.text);
     f.arcs.push_back({p.rotate.text, p.name.text, p.angle->text, Arc::Style::triangle});
   }
-  for (const auto& o : d.old_axes) f.rays.push_back(o.text);
+  if (d.has_axes)
+    for (const auto& o : d.old_axes) f.rays.push_back(o.text);
   return f;
 }
 
@@ -76,7 +81,14 @@ figures::Figure step_figure(const derivation::Derivation& d, const derivation::S
   }
   for (const auto& c : s.claims)
     for (const auto& p : c.points) add_point(f, p.text);
-  for (const auto& o : d.old_axes) f.rays.push_back(o.text);
+  if (d.has_axes)
+    for (const auto& o : d.old_axes) f.rays.push_back(o.text);
+  // An angle target is marked at its vertex; its opposite side is a side.
+  const bool angle_target = s.quantity && s.quantity->kind == derivation::Quantity::Kind::angle;
+  if (angle_target) {
+    const auto& q = s.quantity->points;
+    f.angles.push_back({q[1].text, q[0].text, q[2].text, s.target.text});
+  }
 
   // The claimed value of a side, if any.
   const auto claimed = [&](const std::string& a, const std::string& b) -> std::string {
@@ -92,7 +104,7 @@ figures::Figure step_figure(const derivation::Derivation& d, const derivation::S
   for (std::size_t i = 0; i < s.triangle.size(); ++i) {
     const std::string& a = s.triangle[i].text;
     const std::string& b = s.triangle[(i + 1) % s.triangle.size()].text;
-    const bool target = same_pair(a, b, s.arc[0].text, s.arc[1].text);
+    const bool target = !angle_target && same_pair(a, b, s.arc[0].text, s.arc[1].text);
     if (pole && !target && claimed(a, b).empty()) continue;  // the whole circle is drawn
     std::string label = claimed(a, b);
     if (target) label = label.empty() ? s.target.text : label;
@@ -132,14 +144,32 @@ figures::Figure step_figure(const derivation::Derivation& d, const derivation::S
 
 }  // namespace
 
+namespace {
+
+// A domain bound in degrees, or nullopt when it is not a number.
+std::optional<double> bound_degrees(const derivation::Expression& bound) {
+  const GiNaC::ex value = GiNaC::evalf(bound.value * 180 / GiNaC::Pi);
+  if (!GiNaC::is_a<GiNaC::numeric>(value)) return std::nullopt;
+  return GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+}
+
+}  // namespace
+
 // The first three declared angles (the paper's omega, phi, kappa) at 30, 25
 // and 40 degrees: large enough that the small triangles of Figs. 6 and 10
-// read, small enough that the points stay apart. Further angles get 20.
+// read, small enough that the points stay apart. Further angles get 20. A
+// value outside the angle's declared domain becomes the domain's middle, so
+// a figure never shows a configuration the derivation excludes.
 std::map<std::string, double> drawing_angles(const derivation::Derivation& d) {
   static const double degrees[] = {30, 25, 40};
   std::map<std::string, double> angles;
-  for (std::size_t i = 0; i < d.angles.size(); ++i)
-    angles[d.angles[i].name.text] = i < 3 ? degrees[i] : 20;
+  for (std::size_t i = 0; i < d.angles.size(); ++i) {
+    double value = i < 3 ? degrees[i] : 20;
+    const auto low = bound_degrees(d.angles[i].lower);
+    const auto high = bound_degrees(d.angles[i].upper);
+    if (low && high && *low < *high && !(*low < value && value < *high)) value = (*low + *high) / 2;
+    angles[d.angles[i].name.text] = value;
+  }
   return angles;
 }
 
@@ -161,7 +191,7 @@ std::string render_figure(const std::map<std::string, figures::Vec3>& points,
 std::vector<FigureSpec> derivation_figures(const derivation::Derivation& d) {
   std::vector<FigureSpec> specs;
   specs.push_back({1, construction_figure(d), {}});
-  specs.push_back({2, direction_figure(d), {}});
+  if (d.has_axes) specs.push_back({2, direction_figure(d), {}});
   for (const auto& s : d.spherical_steps) {
     if (s.figure) specs.push_back({*s.figure, step_figure(d, s), {}});
   }

@@ -74,7 +74,8 @@ figures::Figure plain_step_figure(const derivation::SphericalStep& s,
     f.arcs.push_back({s.triangle[i].text, s.triangle[(i + 1) % s.triangle.size()].text, "",
                       figures::Arc::Style::triangle});
   f.arcs.push_back({s.arc[0].text, s.arc[1].text, s.target.text, figures::Arc::Style::target});
-  for (const auto& o : d.old_axes) f.rays.push_back(o.text);
+  if (d.has_axes)
+    for (const auto& o : d.old_axes) f.rays.push_back(o.text);
   return f;
 }
 
@@ -136,9 +137,14 @@ json step_json(const kernel::StepResult& step, const derivation::Derivation& d,
       spec != figures_by_number.end() ? spec->second->figure : plain_step_figure(s, d);
   const figures::View view = figures::view_facing(
       points, figure.triangle.empty() ? names(s.triangle) : figure.triangle, figures::View{});
+  // Whether the result is the arc's cosine, the one thing the page compares.
+  const bool arc_cosine =
+      !s.quantity || (s.quantity->kind == derivation::Quantity::Kind::side &&
+                      s.quantity->function == derivation::Quantity::Function::cos);
   return {{"id", s.id.text},
           {"target", s.target.text},
           {"arc", {s.arc[0].text, s.arc[1].text}},
+          {"arcCosine", arc_cosine},
           {"result", exact(s.result.value, d)},
           {"verdict", trig::to_string(step.verdict())},
           {"claims", claims},

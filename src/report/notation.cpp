@@ -38,4 +38,29 @@ std::string entry_latex(const std::string& entry) {
   return entry;
 }
 
+std::string point_words(const derivation::Point& p,
+                        const std::function<std::string(const GiNaC::ex&)>& angle) {
+  using Kind = derivation::Point::Kind;
+  switch (p.kind) {
+    case Kind::axis:
+      return std::string("the original ") + p.axis + "-axis";
+    case Kind::rotated:
+      return p.rotate.text + " turned about " + p.about.text + " by " + angle(p.angle->value);
+    case Kind::lat_lon:
+      return "latitude " + angle(p.latitude->value) + ", longitude " + angle(p.longitude->value);
+    case Kind::triangle_vertex:
+      return "the vertex at " + angle(p.side->value) + " from the first vertex of [triangle]" +
+             (p.angle ? ", the angle there " + angle(p.angle->value) : std::string());
+    case Kind::antipode:
+      return "the antipode of " + p.rotate.text;
+    case Kind::pole_of:
+      return "the pole of the great circle through " + p.through[0].text + " and " +
+             p.through[1].text;
+    case Kind::intersection:
+      return "the intersection of the great circles " + p.through[0].text + p.through[1].text +
+             " and " + p.through[2].text + p.through[3].text;
+  }
+  return "?";
+}
+
 }  // namespace dc::report

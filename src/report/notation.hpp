@@ -3,10 +3,12 @@
 // and primes (y*' is y^{*\prime}), expressions in LaTeX through the
 // deterministic printer.
 
+#include <functional>
 #include <string>
 
 #include <ginac/ginac.h>
 
+#include "derivation/model.hpp"
 #include "expr/symbol_table.hpp"
 
 namespace dc::report {
@@ -22,6 +24,11 @@ namespace dc::report {
 
 /// An angle in LaTeX: its multiples of pi in degrees too ("90^\circ - \phi").
 [[nodiscard]] std::string latex_angle(const GiNaC::ex& e, const expr::SymbolTable& symbols);
+
+/// How a point is defined, in words ("latitude phi1, longitude lambda1",
+/// "the antipode of P"), its angles written by `angle`.
+[[nodiscard]] std::string point_words(const derivation::Point& p,
+                                      const std::function<std::string(const GiNaC::ex&)>& angle);
 
 /// "a_{12}" for "a12".
 [[nodiscard]] std::string entry_latex(const std::string& entry);

@@ -2,27 +2,84 @@
 
 #include <stdexcept>
 
+#include "trig/normal_form.hpp"
+
 namespace dc::sphere {
 
-void Construction::add_axis(const std::string& name, char axis) {
+void Construction::add(const std::string& name, Vector v) {
   if (has(name)) throw BadConstruction("point '" + name + "' is defined twice");
-  points_.emplace(name, unit_axis(axis));
+  points_.emplace(name, std::move(v));
   order_.push_back(name);
 }
+
+const Vector& Construction::existing(const std::string& name) const {
+  if (!has(name)) throw BadConstruction("unknown point '" + name + "'");
+  return point(name);
+}
+
+void Construction::add_axis(const std::string& name, char axis) { add(name, unit_axis(axis)); }
 
 void Construction::add_rotated(const std::string& name, const std::string& of,
                                const std::string& about, const GiNaC::ex& angle,
                                trig::Budget& budget) {
   if (has(name)) throw BadConstruction("point '" + name + "' is defined twice");
-  if (!has(of)) throw BadConstruction("unknown point '" + of + "'");
-  if (!has(about)) throw BadConstruction("unknown point '" + about + "'");
-  const Vector& k = point(about);
+  const Vector& v = existing(of);
+  const Vector& k = existing(about);
   // Every point is built as a unit vector; say so exactly rather than assume.
   if (!dot(k, k, budget).is_equal(GiNaC::ex(1))) {
     throw BadConstruction("axis '" + about + "' is not a unit vector");
   }
-  points_.emplace(name, rotate(point(of), k, angle, budget));
-  order_.push_back(name);
+  add(name, rotate(v, k, angle, budget));
+}
+
+void Construction::add_lat_lon(const std::string& name, const GiNaC::ex& latitude,
+                               const GiNaC::ex& longitude, trig::Budget& budget) {
+  if (has(name)) throw BadConstruction("point '" + name + "' is defined twice");
+  const GiNaC::ex c = GiNaC::cos(latitude);
+  add(name, {trig::simplify(c * GiNaC::cos(longitude), budget),
+             trig::simplify(c * GiNaC::sin(longitude), budget),
+             trig::simplify(GiNaC::sin(latitude), budget)});
+}
+
+void Construction::add_antipode(const std::string& name, const std::string& of,
+                                trig::Budget& budget) {
+  if (has(name)) throw BadConstruction("point '" + name + "' is defined twice");
+  const Vector& p = existing(of);
+  add(name, {trig::simplify(-p[0], budget), trig::simplify(-p[1], budget),
+             trig::simplify(-p[2], budget)});
+}
+
+// A x B is a unit vector exactly when A.B = 0 (|A x B|^2 = 1 - (A.B)^2 for
+// unit vectors); any other length would need a square root to divide by.
+Vector Construction::unit_cross(const std::string& a, const std::string& b,
+                                trig::Budget& budget) const {
+  const Vector& p = existing(a);
+  const Vector& q = existing(b);
+  if (!dot(p, q, budget).is_zero()) {
+    throw BadConstruction("the great circle through '" + a + "' and '" + b +
+                          "' has a pole only up to the length of " + a + " x " + b +
+                          ", sqrt(1 - cos^2 " + a + b +
+                          "), and square roots are outside the kernel's fragment; exact only "
+                          "when the points are 90deg apart");
+  }
+  return cross(p, q, budget);
+}
+
+void Construction::add_pole_of(const std::string& name, const std::string& a, const std::string& b,
+                               trig::Budget& budget) {
+  if (has(name)) throw BadConstruction("point '" + name + "' is defined twice");
+  add(name, unit_cross(a, b, budget));
+}
+
+void Construction::add_intersection(const std::string& name,
+                                    const std::array<std::string, 4>& circles,
+                                    trig::Budget& budget) {
+  if (has(name)) throw BadConstruction("point '" + name + "' is defined twice");
+  // The poles are built as temporary points so that their check is the same.
+  Construction poles = *this;
+  poles.add(name + " (pole 1)", unit_cross(circles[0], circles[1], budget));
+  poles.add(name + " (pole 2)", poles.unit_cross(circles[2], circles[3], budget));
+  add(name, poles.unit_cross(name + " (pole 1)", name + " (pole 2)", budget));
 }
 
 const Vector& Construction::point(const std::string& name) const {

@@ -1,7 +1,10 @@
 #pragma once
 // The construction of a spherical derivation: named points on the unit
-// sphere, each an original axis or an earlier point turned about another.
+// sphere, each exact: an original axis, an earlier point turned about
+// another, a point by latitude and longitude, an antipode, or a pole or
+// intersection whose cross product is already a unit vector.
 
+#include <array>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -34,12 +37,34 @@ class Construction {
   void add_rotated(const std::string& name, const std::string& of, const std::string& about,
                    const GiNaC::ex& angle, trig::Budget& budget);
 
+  /// Adds (cos lat cos lon, cos lat sin lon, sin lat): the z axis is the
+  /// north pole, the x axis longitude 0.
+  void add_lat_lon(const std::string& name, const GiNaC::ex& latitude, const GiNaC::ex& longitude,
+                   trig::Budget& budget);
+  /// Adds -P.
+  void add_antipode(const std::string& name, const std::string& of, trig::Budget& budget);
+  /// Adds A x B, the pole of the great circle through A and B (counter-
+  /// clockwise from A to B). Exact only when |A x B| = 1, that is A.B = 0
+  /// in normal form: normalizing otherwise needs sqrt(1 - (A.B)^2), outside
+  /// the fragment, so BadConstruction names that limitation.
+  void add_pole_of(const std::string& name, const std::string& a, const std::string& b,
+                   trig::Budget& budget);
+  /// Adds P x Q for the poles P of AB and Q of CD (each as add_pole_of): a
+  /// point where the two great circles meet. The same limitation.
+  void add_intersection(const std::string& name, const std::array<std::string, 4>& circles,
+                        trig::Budget& budget);
+
   [[nodiscard]] bool has(const std::string& name) const { return points_.count(name) != 0; }
   /// Throws std::out_of_range for an unknown name.
   [[nodiscard]] const Vector& point(const std::string& name) const;
   [[nodiscard]] const std::vector<std::string>& names() const { return order_; }
 
  private:
+  void add(const std::string& name, Vector v);
+  [[nodiscard]] Vector unit_cross(const std::string& a, const std::string& b,
+                                  trig::Budget& budget) const;
+  [[nodiscard]] const Vector& existing(const std::string& name) const;
+
   std::map<std::string, Vector> points_;
   std::vector<std::string> order_;
 };

@@ -36,6 +36,12 @@ GiNaC::ex law_of_cosines(const GiNaC::ex& side1, const GiNaC::ex& side2, const G
          GiNaC::sin(side1) * GiNaC::sin(side2) * GiNaC::cos(angle);
 }
 
+GiNaC::ex law_of_cosines_angle(const GiNaC::ex& side1, const GiNaC::ex& side2,
+                               const GiNaC::ex& opposite) {
+  return (GiNaC::cos(opposite) - GiNaC::cos(side1) * GiNaC::cos(side2)) /
+         (GiNaC::sin(side1) * GiNaC::sin(side2));
+}
+
 GiNaC::ex arc_sum(const GiNaC::ex& ac, const GiNaC::ex& cb) { return GiNaC::cos(ac + cb); }
 
 GiNaC::ex arc_difference(const GiNaC::ex& ac, const GiNaC::ex& bc) { return GiNaC::cos(ac - bc); }

@@ -27,6 +27,9 @@ enum class Rule {
 /// cos of the side opposite `angle`, from the two sides enclosing it.
 [[nodiscard]] GiNaC::ex law_of_cosines(const GiNaC::ex& side1, const GiNaC::ex& side2,
                                        const GiNaC::ex& angle);
+/// cos of the angle opposite `opposite`, from the two sides enclosing it.
+[[nodiscard]] GiNaC::ex law_of_cosines_angle(const GiNaC::ex& side1, const GiNaC::ex& side2,
+                                             const GiNaC::ex& opposite);
 /// cos(AC + CB).
 [[nodiscard]] GiNaC::ex arc_sum(const GiNaC::ex& ac, const GiNaC::ex& cb);
 /// cos(AC - BC).

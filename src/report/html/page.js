@@ -309,6 +309,13 @@
     });
     const result = compile(step.result)(v), cosine = dot(points[step.arc[0]], points[step.arc[1]]);
     show(section.querySelector('[data-role="result"]'), result, "");
+    if (step.arcCosine === false) {
+      // A sine, tangent or angle target: the page compares arc cosines only.
+      const note = section.querySelector('[data-role="agreement"]');
+      note.className = "agreement";
+      note.textContent = "The target is " + step.target + "; the page checks only cosines of arcs.";
+      return;
+    }
     show(section.querySelector('[data-role="target-cosine"]'), cosine, "");
     const agreement = section.querySelector('[data-role="agreement"]');
     const agree = Math.abs(result - cosine) < 1e-9;

@@ -36,15 +36,26 @@ class SphericalChecker {
   [[nodiscard]] derivation::Name derived_entry(const derivation::SphericalStep& s) const;
   /// `structure` is the step's claim from the entry ledger, if any (a
   /// second derivation of its target, say).
+  /// `earlier`: the results of the steps above it, for the steps it uses.
   [[nodiscard]] StepResult check_step(const derivation::SphericalStep& s,
-                                      std::optional<ClaimResult> structure) const;
+                                      std::optional<ClaimResult> structure,
+                                      const std::vector<StepResult>& earlier) const;
   /// The points build() made (all of them unless it failed), and why not.
   [[nodiscard]] const sphere::Construction& construction() const { return construction_; }
   [[nodiscard]] const std::string& construction_failure() const { return construction_failure_; }
 
  private:
+  void add_point(const derivation::Point& p, trig::Budget& budget);
   [[nodiscard]] StepResult check_claims(const derivation::SphericalStep& s,
-                                        std::optional<ClaimResult> structure) const;
+                                        std::optional<ClaimResult> structure,
+                                        const std::vector<StepResult>& earlier) const;
+  // A side or angle target (spherical_targets.cpp): its structure, what the
+  // construction gives for it, the steps it uses.
+  void check_quantity_structure(const derivation::SphericalStep& s, const std::string& third,
+                                std::vector<ClaimResult>& claims) const;
+  [[nodiscard]] ClaimResult quantity_gives(const derivation::SphericalStep& s) const;
+  [[nodiscard]] std::vector<ClaimResult> uses_claims(const derivation::SphericalStep& s,
+                                                     const std::vector<StepResult>& earlier) const;
   [[nodiscard]] GiNaC::ex dot(const std::string& a, const std::string& b) const;
   [[nodiscard]] GiNaC::ex simplified(const GiNaC::ex& e) const;
   [[nodiscard]] const derivation::Claim* find_arc(const derivation::SphericalStep& s,
