@@ -1,6 +1,7 @@
 # How the build is kept fast on CI's two cores (README, "Building"). None of
-# this changes what is compiled, only how it is linked and where debug
-# information lives.
+# this changes what the code means: only how sources are grouped into
+# compilations, how the programs are linked, where debug information lives,
+# and how hard the test programs are optimized.
 
 # LLVM's lld (Debian's lld, installed by scripts/setup) links a test program
 # in a third of GNU ld's time; GNU ld where lld is missing.
@@ -41,4 +42,33 @@ function(dc_precompile_ginac)
       endif()
     endforeach()
   endif()
+endfunction()
+
+# A unity build compiles a library's sources a batch at a time, each batch one
+# translation unit that includes its sources: GiNaC's, CLI11's and
+# nlohmann::json's headers, most of each file's compile time, are then parsed
+# once a batch instead of once a file. Measured on src/cli (18 sources):
+# 225 s of CPU one file at a time, 43 s as one unit. The default and asan
+# presets turn it on; the dev preset keeps one file a compilation, for fast
+# incremental rebuilds and for catching a file that compiles only because a
+# neighbour included what it uses. Names in anonymous namespaces must then be
+# unique across a library's files.
+option(DERIVCHECK_UNITY "Compile each library in batches of sources (unity build)" OFF)
+function(dc_unity_build)
+  if(DERIVCHECK_UNITY)
+    foreach(target IN LISTS ARGN)
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endforeach()
+  endif()
+endfunction()
+
+# dc_unity_build_exclude(folder file folder file ...): files of src/<folder>
+# compiled one at a time even in a unity build.
+function(dc_unity_build_exclude)
+  set(pairs ${ARGN})
+  while(pairs)
+    list(POP_FRONT pairs folder file)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/${folder}/${file} DIRECTORY ${PROJECT_SOURCE_DIR}/src/${folder}
+                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endwhile()
 endfunction()

@@ -2,10 +2,20 @@ find_package(GTest REQUIRED)
 find_package(tinyxml2 REQUIRED)
 include(GoogleTest)
 
+# Test code is compiled at -O1 with line tables only (-g1) where the build
+# type optimizes: the code under test keeps the build type's -O2 -g, and test
+# code, mostly GoogleTest's macros and matchers, compiles in about half the
+# CPU time (report_writers_test.cpp: 32 s at -O2 -g, 16 s at -O1 -g1) and
+# runs as fast. Later options win, so these override CMAKE_CXX_FLAGS_<CONFIG>.
+function(dc_test_optimization target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:RelWithDebInfo,Release,MinSizeRel>:-O1 -g1>)
+endfunction()
+
 # Test-only: the one definition of the decider's fault hook (src/trig/fault_seam.hpp).
 add_library(dc_fault_injection STATIC support/fault_injection.cpp)
 target_include_directories(dc_fault_injection PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dc_fault_injection PUBLIC dc_trig PRIVATE dc_warnings)
+dc_test_optimization(dc_fault_injection)
 
 # Test-only binary: the real command line with a deliberately wrong normal
 # form, to show that a disagreement with the modular check is exit 70.
@@ -25,9 +35,11 @@ set(test_paths
   DERIVCHECK_FAULT_BINARY="$<TARGET_FILE:derivcheck_fault_injected>"
   DERIVCHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(dc_test_support PRIVATE ${test_paths})
+dc_test_optimization(dc_test_support)
 
 # What every test program is compiled and linked with.
 function(dc_test_settings target)
+  dc_test_optimization(${target})
   target_link_libraries(${target} PRIVATE dc_test_support nlohmann_json::nlohmann_json
                         tinyxml2::tinyxml2 GTest::gtest GTest::gmock GTest::gtest_main dc_warnings)
   target_compile_definitions(${target} PRIVATE ${test_paths})
