@@ -6,7 +6,6 @@
 // with fakes.
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -14,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli/pdf_build.hpp"
 #include "support/test_support.hpp"
 
 namespace dc::test {
@@ -21,19 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::string dirs = path == nullptr ? "" : path;
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    const std::size_t end = dirs.find(':', start);
-    const std::string dir = dirs.substr(start, end == std::string::npos ? end : end - start);
-    if (!dir.empty() && fs::exists(fs::path(dir) / program)) return true;
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return false;
-}
+using cli::on_path;
 
 RunResult report_in(const TempDir& world, const std::string& name) {
   for (const std::string d : {"cwd-", "tmp-"}) fs::create_directories(world / (d + name));

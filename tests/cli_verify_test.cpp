@@ -115,11 +115,19 @@ TEST(CliVerify, RelativePathsStayRelative) {
 }
 
 TEST(CliVerify, DefaultPathIsDerivationsInTheCurrentDirectory) {
-  // The tests run where there is no derivations/: the loader says so.
-  ASSERT_FALSE(std::filesystem::exists("derivations"));
-  const RunResult r = run_derivcheck({"verify"});
+  // Run in an empty directory, wherever the test itself runs: the loader
+  // looks for derivations/ there and says it is missing.
+  const TempDir empty;
+  const RunResult r = run_derivcheck_in(empty.path(), {"verify"});
   EXPECT_EQ(r.exit_code, 65);
   EXPECT_EQ(r.err.rfind("derivations/:1:1: error: ", 0), 0u) << r.err;
+  // With one derivation file there, the same command verifies it.
+  std::filesystem::create_directory(empty / "derivations");
+  std::filesystem::copy_file(source_path("derivations/tewinkel-1963-spherical.toml"),
+                             empty / "derivations/tewinkel-1963-spherical.toml");
+  const RunResult found = run_derivcheck_in(empty.path(), {"verify"});
+  EXPECT_EQ(found.exit_code, 0) << found.err;
+  EXPECT_THAT(found.out, ::testing::HasSubstr("derivations/tewinkel-1963-spherical.toml"));
 }
 
 TEST(CliVerify, EveryFormatParses) {

@@ -18,21 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return false;
-  std::string dirs = path;
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    const std::size_t end = dirs.find(':', start);
-    const std::string dir = dirs.substr(start, end == std::string::npos ? end : end - start);
-    if (!dir.empty() && fs::exists(fs::path(dir) / program)) return true;
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return false;
-}
-
 // Our environment for LaTeX and rsvg-convert, made reproducible: a date
 // from SOURCE_DATE_EPOCH (the caller's, else 0) wherever a date is still
 // written, and FORCE_SOURCE_DATE=1 so that TeX's \today and \time use it.
@@ -108,6 +93,21 @@ class ScratchDirectory {
 };
 
 }  // namespace
+
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::string dirs = path;
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = dirs.find(':', start);
+    const std::string dir = dirs.substr(start, end == std::string::npos ? end : end - start);
+    if (!dir.empty() && fs::exists(fs::path(dir) / program)) return true;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return false;
+}
 
 Pdf build_pdf(const report::ReportFiles& files, const std::string& out) {
   const std::string failed =

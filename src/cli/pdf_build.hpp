@@ -17,6 +17,9 @@ struct Pdf {
   std::string note;
 };
 
+/// Whether an executable named `program` is in a directory of $PATH.
+[[nodiscard]] bool on_path(const std::string& program);
+
 /// derivation.pdf from `files` (derivation.tex and figures/*.svg), when
 /// LaTeX is here. Everything it reads comes from `files` in memory and is
 /// written into a scratch directory (never read back from `out`, where a

@@ -53,7 +53,7 @@ std::string make_temp_dir() {
 }
 
 RunResult run_binary(const std::string& binary, const std::vector<std::string>& args,
-                     const std::string& input) {
+                     const std::string& input, const std::string& working_directory) {
   const std::filesystem::path dir = make_temp_dir();
   const std::string in_path = (dir / "stdin").string();
   const std::string out_path = (dir / "stdout").string();
@@ -67,6 +67,8 @@ RunResult run_binary(const std::string& binary, const std::vector<std::string>& 
                                    0600);
   posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
                                    0600);
+  if (!working_directory.empty())
+    posix_spawn_file_actions_addchdir_np(&actions, working_directory.c_str());
   std::vector<std::string> storage{binary};
   storage.insert(storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -90,6 +92,11 @@ RunResult run_binary(const std::string& binary, const std::vector<std::string>& 
 
 RunResult run_derivcheck(const std::vector<std::string>& args, const std::string& input) {
   return run_binary(DERIVCHECK_BINARY, args, input);
+}
+
+RunResult run_derivcheck_in(const std::string& working_directory,
+                            const std::vector<std::string>& args) {
+  return run_binary(DERIVCHECK_BINARY, args, {}, working_directory);
 }
 
 std::string source_path(const std::string& relative) {

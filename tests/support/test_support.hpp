@@ -15,12 +15,17 @@ struct RunResult {
   std::string err;
 };
 
-/// Runs `binary` with `args` (no shell), feeding `input` on stdin.
+/// Runs `binary` with `args` (no shell), feeding `input` on stdin, in
+/// `working_directory` (empty: the test's own).
 RunResult run_binary(const std::string& binary, const std::vector<std::string>& args,
-                     const std::string& input = {});
+                     const std::string& input = {}, const std::string& working_directory = {});
 
 /// Runs build/derivcheck.
 RunResult run_derivcheck(const std::vector<std::string>& args, const std::string& input = {});
+
+/// Runs build/derivcheck in `working_directory`, whatever the test's own is.
+RunResult run_derivcheck_in(const std::string& working_directory,
+                            const std::vector<std::string>& args);
 
 /// Path of a file below the source tree, e.g. source_path("derivations").
 std::string source_path(const std::string& relative);
