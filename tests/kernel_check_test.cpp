@@ -15,6 +15,7 @@
 #include "derivation/loader.hpp"
 #include "kernel/check.hpp"
 #include "report/claim_message.hpp"
+#include "report/claim_text.hpp"
 #include "support/derivation_mutants.hpp"
 #include "support/must_fail_corpus.hpp"
 #include "support/test_support.hpp"
@@ -34,10 +35,7 @@ CheckedDerivation check_file(const std::string& relative) {
   return check_path(test::source_path(relative));
 }
 
-CheckedDerivation check_text(const std::string& text) {
-  return check(
-      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
-}
+using test::check_text;
 
 TEST(KernelCheck, ThePapersSphericalDerivationIsProvedClaimByClaim) {
   const CheckedDerivation d = check_file(spherical);
@@ -69,7 +67,10 @@ TEST(KernelCheck, EachStepChecksEveryKindOfClaim) {
                       ClaimKind::geometry, ClaimKind::matrix}) {
     EXPECT_TRUE(kinds.count(k)) << static_cast<int>(k);
   }
-  EXPECT_EQ(a22.result(), "cos(omega)*cos(kappa) - sin(omega)*sin(phi)*sin(kappa)");
+  EXPECT_TRUE(a22.result().is_equal(d.model().spherical_steps[3].result.value));
+  EXPECT_EQ(a22.symbols(), d.model().symbols);
+  EXPECT_EQ(dc::report::step_result_text(a22),
+            "cos(omega)*cos(kappa) - sin(omega)*sin(phi)*sin(kappa)");
 }
 
 TEST(KernelCheck, TheOtherTwoMethodsAreProvedAndAllThreeAgree) {

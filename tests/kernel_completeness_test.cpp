@@ -9,10 +9,30 @@
 #include <gtest/gtest.h>
 
 #include "kernel/completeness.hpp"
-#include "report/claim_message.hpp"
 
 namespace dc::kernel::detail {
 namespace {
+
+// The one finding of a ledger's claim (report_claim_message_test words it).
+const Finding& only_finding(const ClaimResult& c) {
+  EXPECT_EQ(c.findings().size(), 1u);
+  return c.findings().front();
+}
+
+// The coverage of `c`, which must be an entries_derived claim.
+Coverage coverage_of(const ClaimResult& c) {
+  const Finding& f = only_finding(c);
+  EXPECT_EQ(f.kind, FindingKind::entries_derived);
+  return f.coverage.value_or(Coverage{});
+}
+
+void expect_coverage(const ClaimResult& c, bool declared, std::size_t wanted,
+                     const std::vector<std::string>& missing) {
+  const Coverage got = coverage_of(c);
+  EXPECT_EQ(got.declared, declared);
+  EXPECT_EQ(got.wanted, wanted);
+  EXPECT_EQ(got.missing, missing);
+}
 
 derivation::Name name(const std::string& text, std::size_t line) { return {text, {line, 3}}; }
 
@@ -43,7 +63,7 @@ TEST(KernelCompleteness, AllNineEntriesOnceIsProvedAtTheMethod) {
   EXPECT_EQ(c.kind(), ClaimKind::structure);
   EXPECT_EQ(c.position(), d.method_position);
   EXPECT_EQ(c.what(), "the file derives each of the 9 entries of the matrix");
-  EXPECT_EQ(dc::report::claim_message(c), "each entry a11 to a33 is derived exactly once");
+  expect_coverage(c, false, 9, {});
 }
 
 TEST(KernelCompleteness, MissingEntriesAreNamedInOrderAndRefuted) {
@@ -53,9 +73,7 @@ TEST(KernelCompleteness, MissingEntriesAreNamedInOrderAndRefuted) {
     if (e != "a12" && e != "a23" && e != "a33") (void)ledger.record(name("s", 1), name(e, 1));
   const ClaimResult c = ledger.coverage();
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(dc::report::claim_message(c),
-            "a12, a23 and a33 are not derived (the file derives 6 of the 9 entries; declare "
-            "`derives = [...]` to derive a subset)");
+  expect_coverage(c, false, 9, {"a12", "a23", "a33"});  // in row order
 }
 
 TEST(KernelCompleteness, OneMissingEntryIsSingular) {
@@ -63,9 +81,7 @@ TEST(KernelCompleteness, OneMissingEntryIsSingular) {
   EntryLedger ledger(d);
   for (const auto& e : all_entries)
     if (e != "a31") (void)ledger.record(name("s", 1), name(e, 1));
-  EXPECT_EQ(dc::report::claim_message(ledger.coverage()),
-            "a31 is not derived (the file derives 8 of the 9 entries; declare `derives = [...]` "
-            "to derive a subset)");
+  expect_coverage(ledger.coverage(), false, 9, {"a31"});
 }
 
 TEST(KernelCompleteness, ASecondDerivationIsRefutedAtItsTargetNamingTheFirst) {
@@ -79,9 +95,11 @@ TEST(KernelCompleteness, ASecondDerivationIsRefutedAtItsTargetNamingTheFirst) {
   EXPECT_EQ(again->kind(), ClaimKind::structure);
   EXPECT_EQ(again->position(), (derivation::SourcePosition{21, 3}));
   EXPECT_EQ(again->what(), "a22 is derived once");
-  EXPECT_EQ(dc::report::claim_message(*again),
-            "a22 is derived twice: first by step 'first' (line 7), again by step 'second'; each "
-            "entry is derived exactly once");
+  const Finding& twice = only_finding(*again);
+  EXPECT_EQ(twice.kind, FindingKind::derived_twice);
+  EXPECT_EQ(twice.label, "a22");
+  EXPECT_EQ(twice.names, (std::vector<std::string>{"first", "second"}));
+  EXPECT_EQ(twice.line, 7u);  // the first step's
   // A duplicate does not count twice, nor hide a missing entry.
   EXPECT_EQ(ledger.coverage().verdict(), Verdict::refuted);
 }
@@ -95,7 +113,7 @@ TEST(KernelCompleteness, ADeclaredSubsetIsProvedAtDerivesWhenEachIsDerived) {
   EXPECT_EQ(c.verdict(), Verdict::proved);
   EXPECT_EQ(c.position(), d.derives_position);
   EXPECT_EQ(c.what(), "the file derives each entry it declares in `derives`");
-  EXPECT_EQ(dc::report::claim_message(c), "each of the 2 declared entries is derived exactly once");
+  expect_coverage(c, true, 2, {});
 }
 
 TEST(KernelCompleteness, AnEntryOutsideTheSubsetIsRefutedAndAMissingOneCounted) {
@@ -106,13 +124,14 @@ TEST(KernelCompleteness, AnEntryOutsideTheSubsetIsRefutedAndAMissingOneCounted) 
   EXPECT_TRUE(ledger.last_was_first());
   EXPECT_EQ(extra->verdict(), Verdict::refuted);
   EXPECT_EQ(extra->what(), "a11 is one of the entries the file derives");
-  EXPECT_EQ(dc::report::claim_message(*extra),
-            "a11 is not in the file's `derives` (line 5); add it there or remove the step");
+  const Finding& undeclared = only_finding(*extra);
+  EXPECT_EQ(undeclared.kind, FindingKind::not_declared);
+  EXPECT_EQ(undeclared.label, "a11");
+  EXPECT_EQ(undeclared.line, 5u);  // that of `derives`
   EXPECT_EQ(extra->position(), (derivation::SourcePosition{10, 3}));
   const ClaimResult c = ledger.coverage();
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(dc::report::claim_message(c),
-            "a13 and a31 are not derived (the file derives 0 of the 2 declared entries)");
+  expect_coverage(c, true, 2, {"a13", "a31"});
 }
 
 }  // namespace

@@ -23,8 +23,7 @@ TEST(KernelDecideClaim, DecidesOverTheDomainAndDrawsOnThePool) {
   const derivation::Derivation d = spherical();
   trig::WorkPool pool;
   const Context context(d, {}, pool);
-  EXPECT_TRUE(context.box_valid());
-  EXPECT_EQ(context.box_error(), "");
+  EXPECT_FALSE(context.box_problem());
   const GiNaC::ex phi = *d.symbols->find("phi");
 
   const std::uint64_t before_display = pool.spent();
@@ -75,8 +74,9 @@ TEST(KernelDecideClaim, AnEmptyDomainIsReportedNotThrown) {
   d.angles[0].lower = d.angles[0].upper;  // lower >= upper
   trig::WorkPool pool;
   const Context context(d, {}, pool);
-  EXPECT_FALSE(context.box_valid());
-  EXPECT_THAT(context.box_error(), ::testing::HasSubstr(d.angles[0].name.text));
+  ASSERT_TRUE(context.box_problem());
+  EXPECT_EQ(context.box_problem()->kind, DomainProblem::Kind::empty);
+  EXPECT_EQ(context.box_problem()->angle, d.angles[0].name.text);
 }
 
 }  // namespace

@@ -25,10 +25,7 @@ const std::string spherical = "derivations/tewinkel-1963-spherical.toml";
 const std::string zxz = "derivations/zxz-euler-angles-spherical.toml";
 const std::string products = "derivations/harris-1962-matrix-product.toml";
 
-CheckedDerivation check_text(const std::string& text) {
-  return check(
-      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
-}
+using test::check_text;
 
 CheckedDerivation check_path(const std::string& path) {
   return check(std::make_shared<derivation::Derivation>(derivation::load_file(path)));

@@ -17,31 +17,29 @@
 namespace dc::kernel {
 namespace {
 
+using test::claim;
+using test::step;
 using ::testing::HasSubstr;
 
 const std::string products = "derivations/harris-1962-matrix-product.toml";
 
+GiNaC::ex symbol(const CheckedDerivation& d, const std::string& name) {
+  return *d.model().symbols->find(name);
+}
+
+// A finding of `kind` about entry (row, column), 0-based, of `matrix`.
+void expect_entry(const Finding& f, FindingKind kind, const std::string& matrix, std::size_t row,
+                  std::size_t column) {
+  EXPECT_EQ(f.kind, kind);
+  EXPECT_EQ(f.label, matrix);
+  ASSERT_TRUE(f.entry);
+  EXPECT_EQ(f.entry->row, row);
+  EXPECT_EQ(f.entry->column, column);
+}
+
+// The shipped file with its first `from` replaced by `to`, checked.
 CheckedDerivation check_mutant(const std::string& from, const std::string& to) {
-  std::string text = test::read_source(products);
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return check(
-      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
-}
-
-const StepResult& step(const CheckedDerivation& d, const std::string& id) {
-  for (const auto& s : d.steps())
-    if (s.id() == id) return s;
-  ADD_FAILURE() << "no step " << id;
-  return d.steps().front();
-}
-
-const ClaimResult& claim(const StepResult& s, ClaimKind kind) {
-  for (const auto& c : s.claims())
-    if (c.kind() == kind) return c;
-  ADD_FAILURE() << "no claim of that kind in step " << s.id();
-  return s.claims().front();
+  return test::check_mutant(products, from, to);
 }
 
 TEST(KernelProducts, TheShippedFileIsProvedAndStatesOnlyTheRotationMatrix) {
@@ -50,8 +48,9 @@ TEST(KernelProducts, TheShippedFileIsProvedAndStatesOnlyTheRotationMatrix) {
   // The three elementary matrices, then the ledger's coverage.
   ASSERT_EQ(d.setup().size(), 4u);
   EXPECT_EQ(d.setup()[0].what(), "matrix omega is the rotation about x by omega");
-  EXPECT_EQ(dc::report::claim_message(d.setup()[0]),
-            "every entry agrees with the passive rotation of eq. (1)");
+  ASSERT_EQ(d.setup()[0].findings().size(), 1u);
+  EXPECT_EQ(d.setup()[0].findings()[0].kind, FindingKind::elementary_matrix);
+  EXPECT_EQ(d.setup()[0].findings()[0].label, "omega");
   EXPECT_EQ(d.setup()[3].kind(), ClaimKind::structure);
   EXPECT_EQ(d.setup()[3].verdict(), Verdict::proved);
   for (const auto& row : d.matrix())
@@ -69,6 +68,14 @@ TEST(KernelProducts, AWrongElementaryEntryRefutesItsMatrixWithTheEntry) {
   const ClaimResult& omega = d.setup()[0];
   EXPECT_EQ(omega.verdict(), Verdict::refuted);
   EXPECT_EQ(dc::report::suggestion_text(omega), "sin(omega)");
+  // The failing entry replaces the matrix's proof: M_omega[2,3], 0-based (1, 2).
+  ASSERT_EQ(omega.findings().size(), 1u);
+  const Finding& entry = omega.findings()[0];
+  expect_entry(entry, FindingKind::matrix_entry, "omega", 1, 2);
+  const GiNaC::ex w = symbol(d, "omega");
+  EXPECT_TRUE(entry.claimed->is_equal(GiNaC::cos(w)));
+  EXPECT_TRUE(entry.given->is_equal(GiNaC::sin(w)));
+  EXPECT_TRUE(entry.decider_reason);
   EXPECT_EQ(d.setup()[1].verdict(), Verdict::proved);
 }
 
@@ -77,7 +84,14 @@ TEST(KernelProducts, AWrongInstanceIsRefutedWithRowTimesColumn) {
       check_mutant("(-sin(phi))*(-sin(omega))'", "(-sin(phi))*(-cos(omega))'");
   const ClaimResult& instance = claim(step(d, "p12"), ClaimKind::instance);
   EXPECT_EQ(instance.verdict(), Verdict::refuted);
-  EXPECT_THAT(dc::report::claim_message(instance), HasSubstr("row times column gives "));
+  ASSERT_EQ(instance.findings().size(), 1u);
+  const Finding& f = instance.findings()[0];
+  EXPECT_EQ(f.kind, FindingKind::row_times_column);
+  EXPECT_FALSE(f.equal_in_value);
+  const GiNaC::ex w = symbol(d, "omega");
+  const GiNaC::ex p = symbol(d, "phi");
+  EXPECT_TRUE(f.given->is_equal(GiNaC::sin(p) * GiNaC::sin(w)));    // row times column, expanded
+  EXPECT_TRUE(f.claimed->is_equal(GiNaC::sin(p) * GiNaC::cos(w)));  // the instance written
   EXPECT_TRUE(instance.counterexample());
   EXPECT_EQ(dc::report::suggestion_text(instance), "sin(omega)*sin(phi)");
   EXPECT_EQ(claim(step(d, "p12"), ClaimKind::simplification).verdict(), Verdict::refuted);
@@ -88,8 +102,10 @@ TEST(KernelProducts, AnInstanceEqualInValueButNotAsWrittenIsUnproved) {
                                            "'cos(phi)*(sin(omega)^2 + cos(omega)^2)'");
   const ClaimResult& instance = claim(step(d, "p11"), ClaimKind::instance);
   EXPECT_EQ(instance.verdict(), Verdict::unproved);
-  EXPECT_THAT(dc::report::claim_message(instance),
-              HasSubstr(", equal in value but not as written"));
+  ASSERT_EQ(instance.findings().size(), 1u);
+  EXPECT_EQ(instance.findings()[0].kind, FindingKind::row_times_column);
+  EXPECT_TRUE(instance.findings()[0].equal_in_value);
+  EXPECT_TRUE(instance.findings()[0].given->is_equal(GiNaC::cos(symbol(d, "phi"))));
   EXPECT_FALSE(instance.counterexample());
   EXPECT_EQ(dc::report::suggestion_text(instance), "cos(phi)");
 }
@@ -106,10 +122,40 @@ TEST(KernelProducts, AWrongEntryOfTheRotationMatrixIsRefutedAgainstTheReference)
   const ClaimResult& matrix = claim(step(wrong, "a11"), ClaimKind::matrix);
   EXPECT_EQ(matrix.what(), "result = a11 of the matrix product");
   EXPECT_EQ(matrix.verdict(), Verdict::refuted);
-  EXPECT_THAT(dc::report::claim_message(matrix),
-              HasSubstr("the product of elementary rotations (xyz intrinsic, "
-                        "passive, in omega, phi, kappa) gives "));
+  ASSERT_EQ(matrix.findings().size(), 1u);
+  const Finding& f = matrix.findings()[0];
+  EXPECT_EQ(f.kind, FindingKind::reference_gives);
+  ASSERT_TRUE(f.convention);
+  EXPECT_EQ(f.convention->sequence, "xyz");
+  EXPECT_EQ(f.convention->convention, "intrinsic");
+  EXPECT_EQ(f.convention->angles, (std::vector<std::string>{"omega", "phi", "kappa"}));
+  EXPECT_TRUE(
+      f.claimed->is_equal(GiNaC::sin(symbol(wrong, "phi")) * GiNaC::cos(symbol(wrong, "kappa"))));
   EXPECT_TRUE(matrix.counterexample());
+}
+
+TEST(KernelProducts, AProductOfThreeFactorsIsUnprovedAndNamed) {
+  const CheckedDerivation d =
+      check_mutant("factors = [\"kappa\", \"P\"]", "factors = [\"kappa\", \"phi\", \"omega\"]");
+  const ClaimResult& c = claim(step(d, "a11"), ClaimKind::structure, "product R");
+  EXPECT_EQ(c.verdict(), Verdict::unproved);
+  ASSERT_EQ(c.findings().size(), 1u);
+  EXPECT_EQ(c.findings()[0].kind, FindingKind::product_too_long);
+  EXPECT_EQ(c.findings()[0].label, "R");
+}
+
+TEST(KernelProducts, AFactorEntryNoStepStatesIsNamedWithItsIndex) {
+  // Without the step of P[1,1], R[1,1] = row 1 of M_kappa times column 1 of
+  // P cannot be formed.
+  const std::string text = test::read_source(products);
+  const std::size_t begin = text.find("[[steps]]\nid = \"p11\"");
+  const std::size_t end = text.find("[[steps]]", begin + 1);
+  ASSERT_NE(begin, std::string::npos);
+  const CheckedDerivation d = test::check_text(text.substr(0, begin) + text.substr(end));
+  const ClaimResult& c = claim(step(d, "a11"), ClaimKind::structure, "factors of R");
+  EXPECT_EQ(c.verdict(), Verdict::unproved);
+  ASSERT_EQ(c.findings().size(), 1u);
+  expect_entry(c.findings()[0], FindingKind::factor_unstated, "P", 0, 0);
 }
 
 }  // namespace

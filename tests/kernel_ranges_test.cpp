@@ -20,14 +20,9 @@ using ::testing::HasSubstr;
 
 const std::string spherical = "derivations/tewinkel-1963-spherical.toml";
 
-// The shipped derivation with the first `from` replaced by `to`, checked.
+// The shipped file with its first `from` replaced by `to`, checked.
 CheckedDerivation check_mutant(const std::string& from, const std::string& to) {
-  std::string text = test::read_source(spherical);
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return check(
-      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
+  return test::check_mutant(spherical, from, to);
 }
 
 // The result of step a31's claim of the side from `a` to `b`.

@@ -31,7 +31,10 @@ TEST(KernelReference, TheDeclaredConventionGivesTheMatrixAndNoSetupClaim) {
   const ReferenceMatrix r = reference_matrix(context, setup);
   EXPECT_TRUE(setup.empty());
   ASSERT_TRUE(r.matrix);
-  EXPECT_EQ(r.description, "xyz intrinsic, passive, in omega, phi, kappa");
+  ASSERT_TRUE(r.convention);
+  EXPECT_EQ(r.convention->sequence, "xyz");
+  EXPECT_EQ(r.convention->convention, "intrinsic");
+  EXPECT_EQ(r.convention->angles, (std::vector<std::string>{"omega", "phi", "kappa"}));
   EXPECT_TRUE(r.missing.detail.empty());
   const GiNaC::ex phi = *d.symbols->find("phi");
   // a31 of the omega-phi-kappa matrix is sin(phi), by the decider.
@@ -62,7 +65,7 @@ TEST(KernelReference, NoConventionMeansNoMatrixAndAnUnprovedClaim) {
   EXPECT_FALSE(r.matrix);
   EXPECT_TRUE(setup.empty());
   EXPECT_EQ(r.missing.kind, FindingKind::reference_missing);
-  EXPECT_TRUE(r.missing.label.empty());  // no convention declared
+  EXPECT_FALSE(r.missing.convention);  // no convention declared
   const ClaimResult c = reference_claim(context, r, "a11", 0, 0, GiNaC::ex(1), {});
   EXPECT_EQ(c.verdict(), Verdict::unproved);
   ASSERT_EQ(c.findings().size(), 1u);
@@ -84,7 +87,8 @@ TEST(KernelReference, AMatrixOverBudgetIsAnUnprovedSetupClaimWithTheReason) {
   EXPECT_EQ(setup[0].kind(), ClaimKind::setup);
   EXPECT_EQ(setup[0].verdict(), Verdict::unproved);
   EXPECT_EQ(setup[0].position(), d.reference->position);
-  EXPECT_EQ(r.missing.label, "xyz intrinsic, passive, in omega, phi, kappa");
+  ASSERT_TRUE(r.missing.convention);
+  EXPECT_EQ(r.missing.convention->sequence, "xyz");
   EXPECT_FALSE(r.missing.detail.empty());  // the budget's account
   EXPECT_THAT(dc::report::claim_message(setup[0]),
               HasSubstr("the reference matrix (xyz intrinsic, passive, in omega, phi, "

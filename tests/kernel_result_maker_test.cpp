@@ -13,22 +13,37 @@
 namespace dc::kernel::detail {
 namespace {
 
+// A claim whose one finding is labelled `label`, to follow it through.
 ClaimResult make(const std::string& what, ClaimKind kind, Verdict verdict,
-                 const std::string& message = "m") {
-  return ResultMaker::claim(what, kind, {3, 4}, verdict, message);
+                 const std::string& label = "m") {
+  Finding f = finding(FindingKind::methods_agree);
+  f.label = label;
+  return ResultMaker::claim(what, kind, {3, 4}, verdict, std::move(f));
+}
+
+// The labels of the claim's findings, in order.
+std::vector<std::string> labels(const ClaimResult& c) {
+  std::vector<std::string> out;
+  for (const Finding& f : c.findings()) out.push_back(f.label);
+  return out;
 }
 
 TEST(KernelResultMaker, AClaimKeepsWhatItIsGiven) {
   trig::Counterexample point;
   point.left_value = "1";
+  Finding why = finding(FindingKind::side_cosine, {"a", "b"});
+  why.given = GiNaC::ex(0);
   const ClaimResult c =
-      ResultMaker::claim("side ab = 90deg", ClaimKind::side, {3, 4}, Verdict::refuted, "why", point,
+      ResultMaker::claim("side ab = 90deg", ClaimKind::side, {3, 4}, Verdict::refuted, why, point,
                          suggestion(Suggestion::Field::rule, {}, {}, "law-of-cosines"));
   EXPECT_EQ(c.what(), "side ab = 90deg");
   EXPECT_EQ(c.kind(), ClaimKind::side);
   EXPECT_EQ(c.position(), (derivation::SourcePosition{3, 4}));
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(dc::report::claim_message(c), "why");
+  ASSERT_EQ(c.findings().size(), 1u);
+  EXPECT_EQ(c.findings()[0].kind, FindingKind::side_cosine);
+  EXPECT_EQ(c.findings()[0].verdict, Verdict::refuted);  // the claim's, set on its finding
+  EXPECT_EQ(c.findings()[0].points, (std::vector<std::string>{"a", "b"}));
   ASSERT_TRUE(c.counterexample());
   EXPECT_EQ(c.counterexample()->left_value, "1");
   ASSERT_TRUE(c.suggestion());
@@ -43,14 +58,14 @@ TEST(KernelResultMaker, CombiningTakesTheWorseVerdictAndItsReason) {
   ClaimResult c = make("side", ClaimKind::side, Verdict::proved, "cosine right");
   ResultMaker::combine(c, make("", ClaimKind::side, Verdict::proved, "range right"));
   EXPECT_EQ(c.verdict(), Verdict::proved);
-  EXPECT_EQ(dc::report::claim_message(c), "cosine right; range right");
+  EXPECT_EQ(labels(c), (std::vector<std::string>{"cosine right", "range right"}));
   ResultMaker::combine(c, make("", ClaimKind::side, Verdict::unproved, "range unknown"));
   EXPECT_EQ(c.verdict(), Verdict::unproved);
-  EXPECT_EQ(dc::report::claim_message(c),
-            "range unknown");  // the failure replaces a proof's reason
+  // The failure replaces a proof's reason.
+  EXPECT_EQ(labels(c), std::vector<std::string>{"range unknown"});
   ResultMaker::combine(c, make("", ClaimKind::side, Verdict::refuted, "range wrong"));
   EXPECT_EQ(c.verdict(), Verdict::refuted);
-  EXPECT_EQ(dc::report::claim_message(c), "range unknown; range wrong");
+  EXPECT_EQ(labels(c), (std::vector<std::string>{"range unknown", "range wrong"}));
 }
 
 TEST(KernelResultMaker, AConsequenceLosesItsSuggestion) {
@@ -68,9 +83,12 @@ TEST(KernelResultMaker, AStepTiesEachFailureToTheEarliestFailingStage) {
   claims.push_back(make("simplification", ClaimKind::simplification, Verdict::refuted));
   claims.push_back(make("geometry", ClaimKind::geometry, Verdict::refuted));
   claims.push_back(make("pole", ClaimKind::pole, Verdict::proved));
-  const StepResult s = ResultMaker::step("a31", "(3)", "a31", "sin(phi)", {9, 1}, claims);
+  const GiNaC::symbol phi("phi");
+  const StepResult s = ResultMaker::step("a31", "(3)", "a31", GiNaC::sin(phi), {9, 1}, claims);
   EXPECT_EQ(s.id(), "a31");
   EXPECT_EQ(s.equation(), "(3)");
+  EXPECT_TRUE(s.result().is_equal(GiNaC::sin(phi)));
+  EXPECT_EQ(s.symbols(), nullptr);  // not yet in a derivation
   EXPECT_EQ(s.verdict(), Verdict::refuted);
   EXPECT_FALSE(s.claims()[0].consequence_of());  // a stated claim is its own cause
   for (std::size_t i = 1; i < 4; ++i)
@@ -83,14 +101,14 @@ TEST(KernelResultMaker, AFailingSimplificationIsTheCauseWhenTheClaimsHold) {
   claims.push_back(make("side", ClaimKind::side, Verdict::proved));
   claims.push_back(make("simplification", ClaimKind::simplification, Verdict::refuted));
   claims.push_back(make("matrix", ClaimKind::matrix, Verdict::unproved));
-  const StepResult s = ResultMaker::step("s", "", "a11", "", {}, claims);
+  const StepResult s = ResultMaker::step("s", "", "a11", 0, {}, claims);
   EXPECT_EQ(s.verdict(), Verdict::refuted);
   EXPECT_FALSE(s.claims()[1].consequence_of());
   EXPECT_EQ(s.claims()[2].consequence_of(), std::optional<std::size_t>(1));
 }
 
 TEST(KernelResultMaker, NothingCheckedIsNeverProved) {
-  const StepResult empty = ResultMaker::step("s", "", "a11", "", {}, {});
+  const StepResult empty = ResultMaker::step("s", "", "a11", 0, {}, {});
   EXPECT_EQ(empty.verdict(), Verdict::unproved);
   const CheckedDerivation d =
       ResultMaker::derivation(std::make_shared<derivation::Derivation>(), {}, {}, {});
@@ -104,16 +122,17 @@ TEST(KernelResultMaker, TheOverallVerdictCountsFilesNotChecked) {
   setup.push_back(make("construction", ClaimKind::setup, Verdict::proved));
   std::vector<StepResult> steps;
   steps.push_back(
-      ResultMaker::step("s", "", "a11", "", {}, {make("c", ClaimKind::side, Verdict::proved)}));
+      ResultMaker::step("s", "", "a11", 0, {}, {make("c", ClaimKind::side, Verdict::proved)}));
   const CheckedDerivation d = ResultMaker::derivation(std::make_shared<derivation::Derivation>(),
                                                       std::move(setup), std::move(steps), {});
   EXPECT_EQ(d.verdict(), Verdict::proved);
   EXPECT_EQ(d.setup_verdict(), Verdict::proved);
   EXPECT_TRUE(ResultMaker::overall({&d}, {}, 0).proved());
   EXPECT_EQ(ResultMaker::overall({&d}, {}, 1).verdict(), Verdict::unproved);
-  const Comparison refuted = ResultMaker::comparison(
-      "a11", "xyz", {{"spherical", "1"}}, make("a11 agrees", ClaimKind::matrix, Verdict::refuted),
-      std::make_shared<expr::SymbolTable>());
+  const Comparison refuted =
+      ResultMaker::comparison("a11", "xyz", {{"spherical", GiNaC::ex(1)}},
+                              make("a11 agrees", ClaimKind::matrix, Verdict::refuted),
+                              std::make_shared<expr::SymbolTable>());
   EXPECT_EQ(refuted.entry(), "a11");
   EXPECT_EQ(ResultMaker::overall({&d}, {refuted}, 0).verdict(), Verdict::refuted);
 }

@@ -39,25 +39,13 @@ std::string without_claim(const std::string& line) {
   return replaced(text, text.substr(begin, end + 1 - begin), "");
 }
 
-CheckedDerivation check_text(const std::string& text) {
-  return check(
-      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
-}
-
-const StepResult& step(const CheckedDerivation& d, const std::string& id) {
-  for (const auto& s : d.steps())
-    if (s.id() == id) return s;
-  ADD_FAILURE() << "no step " << id;
-  return d.steps().front();
-}
+using test::check_text;
+using test::step;
 
 // The claim of `kind` of step `id` whose what() contains `what`.
 const ClaimResult& claim(const CheckedDerivation& d, const std::string& id, ClaimKind kind,
                          const std::string& what = "") {
-  for (const auto& c : step(d, id).claims())
-    if (c.kind() == kind && c.what().find(what) != std::string::npos) return c;
-  ADD_FAILURE() << "no claim '" << what << "' in step " << id;
-  return step(d, id).claims().front();
+  return test::claim(step(d, id), kind, what);
 }
 
 TEST(KernelSphericalRules, TheShippedRulesAreProvedWithTheirHypotheses) {

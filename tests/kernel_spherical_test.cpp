@@ -18,6 +18,8 @@
 namespace dc::kernel {
 namespace {
 
+using test::claim;
+using test::step;
 const std::string spherical = "derivations/tewinkel-1963-spherical.toml";
 
 // Zero in the kernel's normal form: the same value, however GiNaC holds it.
@@ -26,28 +28,10 @@ bool zero_in_normal_form(const GiNaC::ex& e) {
   return trig::normal_form(e, budget).numerator.is_zero();
 }
 
+// The shipped file with its first `from` replaced by `to`, checked.
 CheckedDerivation check_mutant(const std::string& from, const std::string& to,
                                const CheckOptions& options = {}) {
-  std::string text = test::read_source(spherical);
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return check(std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")),
-               options);
-}
-
-const StepResult& step(const CheckedDerivation& d, const std::string& id) {
-  for (const auto& s : d.steps())
-    if (s.id() == id) return s;
-  ADD_FAILURE() << "no step " << id;
-  return d.steps().front();
-}
-
-const ClaimResult& claim(const StepResult& s, ClaimKind kind, const std::string& what = "") {
-  for (const auto& c : s.claims())
-    if (c.kind() == kind && c.what().find(what) != std::string::npos) return c;
-  ADD_FAILURE() << "no claim '" << what << "' in step " << s.id();
-  return s.claims().front();
+  return test::check_mutant(spherical, from, to, options);
 }
 
 TEST(KernelSpherical, TheShippedDerivationIsProvedAndCarriesItsConstruction) {

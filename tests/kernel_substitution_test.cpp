@@ -19,31 +19,15 @@
 namespace dc::kernel {
 namespace {
 
+using test::claim;
+using test::step;
 using ::testing::HasSubstr;
 
 const std::string substitution = "derivations/harris-1962-substitution.toml";
 
+// The shipped file with its first `from` replaced by `to`, checked.
 CheckedDerivation check_mutant(const std::string& from, const std::string& to) {
-  std::string text = test::read_source(substitution);
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return check(
-      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")));
-}
-
-const StepResult& step(const CheckedDerivation& d, const std::string& id) {
-  for (const auto& s : d.steps())
-    if (s.id() == id) return s;
-  ADD_FAILURE() << "no step " << id;
-  return d.steps().front();
-}
-
-const ClaimResult& claim(const StepResult& s, ClaimKind kind, const std::string& what = "") {
-  for (const auto& c : s.claims())
-    if (c.kind() == kind && c.what().find(what) != std::string::npos) return c;
-  ADD_FAILURE() << "no claim '" << what << "' in step " << s.id();
-  return s.claims().front();
+  return test::check_mutant(substitution, from, to);
 }
 
 bool same_by_normal_form(const GiNaC::ex& a, const GiNaC::ex& b) {
@@ -74,7 +58,16 @@ TEST(KernelSubstitution, AWrongPlaneRotationIsRefutedWithTheRotationOfAxes) {
       check_mutant("'ys*cos(omega) + zs*sin(omega)'", "'ys*cos(omega) - zs*sin(omega)'");
   const ClaimResult& y1 = d.setup()[0];
   EXPECT_EQ(y1.verdict(), Verdict::refuted);
-  EXPECT_THAT(dc::report::claim_message(y1), HasSubstr("plane analytic geometry gives y1 = "));
+  ASSERT_EQ(y1.findings().size(), 1u);
+  const Finding& f = y1.findings()[0];
+  EXPECT_EQ(f.kind, FindingKind::plane_rotation);
+  EXPECT_EQ(f.label, "y1");
+  const GiNaC::ex omega = *d.model().symbols->find("omega");
+  const GiNaC::ex ys = *d.model().symbols->find("ys");
+  const GiNaC::ex zs = *d.model().symbols->find("zs");
+  EXPECT_TRUE(f.given->is_equal(ys * GiNaC::cos(omega) + zs * GiNaC::sin(omega)));
+  EXPECT_TRUE(f.claimed->is_equal(ys * GiNaC::cos(omega) - zs * GiNaC::sin(omega)));
+  EXPECT_TRUE(f.decider_reason);
   EXPECT_EQ(dc::report::suggestion_text(y1), "cos(omega)*ys + sin(omega)*zs");
   EXPECT_EQ(d.setup()[1].verdict(), Verdict::proved);
 }
@@ -82,7 +75,14 @@ TEST(KernelSubstitution, AWrongPlaneRotationIsRefutedWithTheRotationOfAxes) {
 TEST(KernelSubstitution, AWrongCoefficientFailsTheSubstitutionAndTheReference) {
   const CheckedDerivation d = check_mutant("expanded = 'sin(phi)*xs", "expanded = 'cos(phi)*xs");
   const StepResult& z = step(d, "z");
-  EXPECT_EQ(claim(z, ClaimKind::simplification).verdict(), Verdict::refuted);
+  const ClaimResult& substituted = claim(z, ClaimKind::simplification);
+  EXPECT_EQ(substituted.verdict(), Verdict::refuted);
+  ASSERT_EQ(substituted.findings().size(), 1u);
+  EXPECT_EQ(substituted.findings()[0].kind, FindingKind::substitution_gives);
+  // What substituting gives: sin(phi) xs + ..., not the cos(phi) xs written.
+  const GiNaC::ex xs = *d.model().symbols->find("xs");
+  const GiNaC::ex phi = *d.model().symbols->find("phi");
+  EXPECT_TRUE(substituted.findings()[0].given->coeff(xs, 1).is_equal(GiNaC::sin(phi)));
   EXPECT_EQ(claim(z, ClaimKind::structure, "linear").verdict(), Verdict::proved);
   const ClaimResult& a31 = claim(z, ClaimKind::matrix, "a31");
   EXPECT_EQ(a31.verdict(), Verdict::refuted);
@@ -107,7 +107,10 @@ TEST(KernelSubstitution, ARowDefinedTwiceIsRefutedAndTheMissingRowNamed) {
             Verdict::refuted);
   const ClaimResult& coverage = d.setup().back();
   EXPECT_EQ(coverage.verdict(), Verdict::refuted);
-  EXPECT_THAT(dc::report::claim_message(coverage), HasSubstr("a21, a22 and a23 are not derived"));
+  ASSERT_EQ(coverage.findings().size(), 1u);
+  ASSERT_TRUE(coverage.findings()[0].coverage);
+  EXPECT_EQ(coverage.findings()[0].coverage->missing,
+            (std::vector<std::string>{"a21", "a22", "a23"}));
 }
 
 }  // namespace

@@ -22,31 +22,15 @@ using kernel::Finding;
 using kernel::FindingKind;
 using kernel::StepResult;
 using kernel::Verdict;
+using test::claim;
+using test::step;
 using ::testing::HasSubstr;
 
 const std::string spherical = "derivations/tewinkel-1963-spherical.toml";
 
+// The shipped file with its first `from` replaced by `to`, checked.
 kernel::CheckedDerivation check_mutant(const std::string& from, const std::string& to) {
-  std::string text = test::read_source(spherical);
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return kernel::check(
-      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")), {});
-}
-
-const StepResult& step(const kernel::CheckedDerivation& d, const std::string& id) {
-  for (const auto& s : d.steps())
-    if (s.id() == id) return s;
-  ADD_FAILURE() << "no step " << id;
-  return d.steps().front();
-}
-
-const ClaimResult& claim(const StepResult& s, ClaimKind kind, const std::string& what = "") {
-  for (const auto& c : s.claims())
-    if (c.kind() == kind && c.what().find(what) != std::string::npos) return c;
-  ADD_FAILURE() << "no claim " << what;
-  return s.claims().front();
+  return test::check_mutant(spherical, from, to);
 }
 
 Finding range(bool linear, bool strict, int low_degrees, int high_degrees, Verdict verdict,
@@ -83,6 +67,132 @@ TEST(ReportClaimMessage, TheDecidersAccountFollowsTheFindingsWords) {
             "cos y*'y* = 0: the normal form of the difference is not zero");
   f.kind = FindingKind::identity;  // no words of its own: the decider's alone
   EXPECT_EQ(finding_text(f, symbols), "the normal form of the difference is not zero");
+}
+
+Finding of(FindingKind kind, Verdict verdict = Verdict::proved) {
+  Finding f;
+  f.kind = kind;
+  f.verdict = verdict;
+  return f;
+}
+
+TEST(ReportClaimMessage, TheMatrixProductFindingsAreWorded) {
+  expr::SymbolTable symbols;
+  const GiNaC::ex omega = symbols.declare("omega");
+  const GiNaC::ex phi = symbols.declare("phi");
+  Finding f = of(FindingKind::elementary_matrix);
+  f.label = "omega";
+  EXPECT_EQ(finding_text(f, symbols), "every entry agrees with the passive rotation of eq. (1)");
+  f = of(FindingKind::matrix_entry, Verdict::refuted);
+  f.label = "omega";
+  f.entry = kernel::Entry{1, 2};  // 0-based; the file writes 1-based
+  f.given = GiNaC::sin(omega);
+  EXPECT_EQ(finding_text(f, symbols), "omega[2,3] should be sin(omega)");
+  f = of(FindingKind::product_too_long, Verdict::unproved);
+  EXPECT_EQ(finding_text(f, symbols),
+            "the kernel checks products of two factors; write longer ones as pairs");
+  f = of(FindingKind::factor_unstated, Verdict::unproved);
+  f.label = "P";
+  f.entry = kernel::Entry{0, 2};
+  EXPECT_EQ(finding_text(f, symbols), "P[1,3] is used before a step states it");
+  f = of(FindingKind::row_times_column);
+  f.given = GiNaC::sin(phi) * GiNaC::sin(omega);
+  EXPECT_EQ(finding_text(f, symbols), "it is sin(omega)*sin(phi) as written");
+  f.verdict = Verdict::refuted;
+  EXPECT_EQ(finding_text(f, symbols), "row times column gives sin(omega)*sin(phi)");
+  f.verdict = Verdict::unproved;
+  f.equal_in_value = true;
+  EXPECT_EQ(finding_text(f, symbols),
+            "row times column gives sin(omega)*sin(phi), equal in value but not as written");
+}
+
+TEST(ReportClaimMessage, TheSubstitutionFindingsAreWorded) {
+  expr::SymbolTable symbols;
+  const GiNaC::ex omega = symbols.declare("omega");
+  const GiNaC::ex ys = symbols.declare("ys");
+  Finding f = of(FindingKind::plane_rotation, Verdict::refuted);
+  f.label = "y1";
+  f.given = ys * GiNaC::cos(omega);
+  f.decider_reason = "they differ";
+  EXPECT_EQ(finding_text(f, symbols),
+            "plane analytic geometry gives y1 = cos(omega)*ys: they differ");
+  f = of(FindingKind::substitution_gives);
+  f.given = ys * GiNaC::cos(omega);
+  EXPECT_EQ(finding_text(f, symbols), "substitution gives cos(omega)*ys");
+  f = of(FindingKind::too_large_to_expand, Verdict::unproved);
+  f.limit = 5000;
+  EXPECT_EQ(finding_text(f, symbols),
+            "the expanded form is too large to expand (over 5000 terms), so its coefficients "
+            "cannot be read");
+}
+
+TEST(ReportClaimMessage, CompletenessIsWordedFromTheLedgersCounts) {
+  expr::SymbolTable symbols;
+  Finding f = of(FindingKind::entries_derived);
+  f.coverage = kernel::Coverage{false, 9, {}};
+  EXPECT_EQ(finding_text(f, symbols), "each entry a11 to a33 is derived exactly once");
+  f.coverage = kernel::Coverage{true, 2, {}};
+  EXPECT_EQ(finding_text(f, symbols), "each of the 2 declared entries is derived exactly once");
+  f.verdict = Verdict::refuted;
+  f.coverage = kernel::Coverage{false, 9, {"a12", "a23", "a33"}};
+  EXPECT_EQ(finding_text(f, symbols),
+            "a12, a23 and a33 are not derived (the file derives 6 of the 9 entries; declare "
+            "`derives = [...]` to derive a subset)");
+  f.coverage = kernel::Coverage{false, 9, {"a31"}};
+  EXPECT_EQ(finding_text(f, symbols),
+            "a31 is not derived (the file derives 8 of the 9 entries; declare `derives = [...]` "
+            "to derive a subset)");
+  f.coverage = kernel::Coverage{true, 2, {"a13", "a31"}};
+  EXPECT_EQ(finding_text(f, symbols),
+            "a13 and a31 are not derived (the file derives 0 of the 2 declared entries)");
+  f = of(FindingKind::derived_twice, Verdict::refuted);
+  f.label = "a22";
+  f.names = {"first", "second"};
+  f.line = 7;
+  EXPECT_EQ(finding_text(f, symbols),
+            "a22 is derived twice: first by step 'first' (line 7), again by step 'second'; each "
+            "entry is derived exactly once");
+  f = of(FindingKind::not_declared, Verdict::refuted);
+  f.label = "a11";
+  f.line = 5;
+  EXPECT_EQ(finding_text(f, symbols),
+            "a11 is not in the file's `derives` (line 5); add it there or remove the step");
+}
+
+TEST(ReportClaimMessage, TheComparisonTheReferenceAndTheDomainAreWorded) {
+  expr::SymbolTable symbols;
+  const GiNaC::ex phi = symbols.declare("phi");
+  Finding f = of(FindingKind::methods_agree);
+  f.label = "a11";
+  EXPECT_EQ(finding_text(f, symbols), "every method states the same a11");
+  f = of(FindingKind::methods_differ, Verdict::refuted);
+  f.names = {"matrix-product", "spherical"};
+  f.decider_reason = "they differ";
+  EXPECT_EQ(finding_text(f, symbols), "matrix-product against spherical: they differ");
+  f = of(FindingKind::reference_gives);
+  f.convention = kernel::Convention{"xyz", "intrinsic", {"omega", "phi", "kappa"}};
+  f.given = GiNaC::sin(phi);
+  EXPECT_EQ(finding_text(f, symbols),
+            "the product of elementary rotations (xyz intrinsic, passive, in omega, phi, kappa) "
+            "gives sin(phi)");
+  f = of(FindingKind::reference_missing, Verdict::unproved);
+  EXPECT_EQ(finding_text(f, symbols), "the derivation declares no reference convention");
+  f.convention = kernel::Convention{"zxz", "extrinsic", {"a", "b", "c"}};
+  f.detail = "the budget ran out";
+  EXPECT_EQ(finding_text(f, symbols),
+            "the reference matrix (zxz extrinsic, passive, in a, b, c) could not be computed: the "
+            "budget ran out");
+  using Kind = kernel::DomainProblem::Kind;
+  f = of(FindingKind::domain_invalid, Verdict::unproved);
+  const std::vector<std::pair<Kind, std::string>> domains{
+      {Kind::undeclared, "angle phi is not declared"},
+      {Kind::not_pi_linear, "the domain of phi is not bounded by multiples of pi"},
+      {Kind::not_constant, "the domain of phi must be constant"},
+      {Kind::empty, "the domain of phi is empty"}};
+  for (const auto& [kind, words] : domains) {
+    f.domain = kernel::DomainProblem{kind, "phi"};
+    EXPECT_EQ(finding_text(f, symbols), words);
+  }
 }
 
 TEST(ReportClaimMessage, AWrongSideSaysWhatTheClaimAndTheConstructionGive) {

@@ -17,7 +17,7 @@ add_library(dc_kernel STATIC
   spherical_suggestions.cpp
   substitution.cpp)
 target_link_libraries(dc_kernel PUBLIC dc_sphere dc_methods dc_derivation_model PRIVATE dc_warnings)
-# The public headers are check.hpp and results.hpp; the others live in
+# The public headers are check.hpp, results.hpp and findings.hpp; the others live in
 # internal/kernel/, on this target's include path only (same spelling,
 # "kernel/result_maker.hpp"), and refuse to compile without its definition:
 # nothing outside the kernel can make or reach its results' makers

@@ -5,7 +5,6 @@
 #include <map>
 #include <stdexcept>
 
-#include "expr/printer.hpp"
 #include "kernel/completeness.hpp"
 #include "kernel/decide_claim.hpp"
 #include "kernel/model_shape.hpp"
@@ -80,27 +79,32 @@ void compare_group(const std::string& matrix,
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
       const std::string entry = "a" + std::to_string(i + 1) + std::to_string(j + 1);
-      std::vector<std::pair<std::string, std::string>> values;
+      std::vector<std::pair<std::string, GiNaC::ex>> values;
       std::vector<GiNaC::ex> stated;
       for (std::size_t k = 0; k < derivations.size(); ++k) {
         const auto& value = derivations[k]->matrix()[i][j];
         if (!value) continue;
         stated.push_back(value->subs(renames[k]));
-        values.emplace_back(derivation::to_string(derivations[k]->model().method),
-                            expr::print(stated.back(), common));
+        values.emplace_back(derivation::to_string(derivations[k]->model().method), stated.back());
       }
       if (stated.size() < 2) continue;
       std::string methods;
       for (const auto& [method, text] : values) methods += (methods.empty() ? "" : ", ") + method;
+      Finding agree = detail::finding(FindingKind::methods_agree);
+      agree.label = entry;
       ClaimResult claim =
           detail::ResultMaker::claim(entry + " agrees across " + methods, ClaimKind::matrix, {1, 1},
-                                     Verdict::proved, "every method states the same " + entry);
+                                     Verdict::proved, std::move(agree));
       for (std::size_t k = 1; k < stated.size(); ++k) {
         const trig::IdentityVerdict v = decider.decide(stated[k], stated[0]);
         if (!v.proved()) {
+          Finding differ = detail::finding(FindingKind::methods_differ);
+          differ.names = {values[k].first, values[0].first};
+          differ.claimed = stated[k];
+          differ.given = stated[0];
           detail::ResultMaker::combine(
-              claim, detail::ResultMaker::claim("", ClaimKind::matrix, {1, 1}, v,
-                                                values[k].first + " against " + values[0].first));
+              claim,
+              detail::ResultMaker::claim("", ClaimKind::matrix, {1, 1}, v, std::move(differ)));
         }
       }
       result.push_back(detail::ResultMaker::comparison(entry, matrix, std::move(values),

@@ -11,14 +11,6 @@ std::string entry_name(std::size_t row, std::size_t column) {
   return "a" + std::to_string(row + 1) + std::to_string(column + 1);
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  }
-  return out;
-}
-
 }  // namespace
 
 EntryLedger::EntryLedger(const derivation::Derivation& model) : model_(model) {
@@ -39,19 +31,21 @@ std::optional<ClaimResult> EntryLedger::record(const derivation::Name& step,
   const std::string& name = target.text;
   last_was_first_ = !entry.first;
   if (entry.first) {
-    return ResultMaker::claim(
-        name + " is derived once", ClaimKind::structure, target.position, Verdict::refuted,
-        name + " is derived twice: first by step '" + entry.first->text + "' (line " +
-            std::to_string(entry.first->position.line) + "), again by step '" + step.text +
-            "'; each entry is derived exactly once");
+    Finding twice = finding(FindingKind::derived_twice);
+    twice.label = name;
+    twice.names = {entry.first->text, step.text};
+    twice.line = entry.first->position.line;
+    return ResultMaker::claim(name + " is derived once", ClaimKind::structure, target.position,
+                              Verdict::refuted, std::move(twice));
   }
   entry.first = step;
   if (!entry.wanted) {
+    Finding undeclared = finding(FindingKind::not_declared);
+    undeclared.label = name;
+    undeclared.line = model_.derives_position.line;
     return ResultMaker::claim(name + " is one of the entries the file derives",
                               ClaimKind::structure, target.position, Verdict::refuted,
-                              name + " is not in the file's `derives` (line " +
-                                  std::to_string(model_.derives_position.line) +
-                                  "); add it there or remove the step");
+                              std::move(undeclared));
   }
   return std::nullopt;
 }
@@ -71,18 +65,11 @@ ClaimResult EntryLedger::coverage() const {
       subset ? model_.derives_position : model_.method_position;
   const std::string what = subset ? "the file derives each entry it declares in `derives`"
                                   : "the file derives each of the 9 entries of the matrix";
-  if (missing.empty()) {
-    return ResultMaker::claim(what, ClaimKind::structure, where, Verdict::proved,
-                              subset ? "each of the " + std::to_string(wanted) +
-                                           " declared entries is derived exactly once"
-                                     : "each entry a11 to a33 is derived exactly once");
-  }
-  const std::string verb = missing.size() == 1 ? " is" : " are";
-  const std::string count = std::to_string(wanted - missing.size()) + " of the " +
-                            std::to_string(wanted) + (subset ? " declared" : "") + " entries";
-  return ResultMaker::claim(what, ClaimKind::structure, where, Verdict::refuted,
-                            joined(missing) + verb + " not derived (the file derives " + count +
-                                (subset ? ")" : "; declare `derives = [...]` to derive a subset)"));
+  Finding derived = finding(FindingKind::entries_derived);
+  derived.coverage = Coverage{subset, wanted, missing};
+  return ResultMaker::claim(what, ClaimKind::structure, where,
+                            missing.empty() ? Verdict::proved : Verdict::refuted,
+                            std::move(derived));
 }
 
 }  // namespace dc::kernel::detail

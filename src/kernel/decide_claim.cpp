@@ -17,11 +17,11 @@ trig::DecideOptions decide_options(const CheckOptions& options, const AngleBox& 
   return o;
 }
 
-AngleBox box_or_empty(const derivation::Derivation& d, std::string& error) {
+AngleBox box_or_empty(const derivation::Derivation& d, std::optional<DomainProblem>& problem) {
   try {
     return angle_box(d);
-  } catch (const std::invalid_argument& e) {
-    error = e.what();
+  } catch (const BadDomain& e) {
+    problem = e.problem;
     return {};
   }
 }
@@ -32,7 +32,7 @@ Context::Context(const derivation::Derivation& d, const CheckOptions& options, t
     : model_(d),
       options_(options),
       pool_(pool),
-      box_(box_or_empty(d, box_error_)),
+      box_(box_or_empty(d, box_problem_)),
       decider_(decide_options(options, box_, &pool)),
       display_decider_(decide_options(options, box_, nullptr)) {}
 

@@ -18,8 +18,12 @@ namespace {
 using GiNaC::ex;
 using Entries = std::array<std::array<std::optional<ex>, 3>, 3>;
 
-std::string entry_name(const std::string& matrix, std::size_t i, std::size_t j) {
-  return matrix + "[" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "]";
+// A finding about entry (i, j) of the matrix named `matrix`.
+Finding entry_finding(FindingKind kind, const std::string& matrix, std::size_t i, std::size_t j) {
+  Finding f = finding(kind);
+  f.label = matrix;
+  f.entry = Entry{i, j};
+  return f;
 }
 
 }  // namespace
@@ -33,20 +37,23 @@ CheckedDerivation check_products(const Context& context,
   for (const auto& m : d.matrices) {
     const methods::Axis axis = methods::parse_sequence(std::string(1, m.axis)).front();
     const methods::Matrix3 expected = methods::elementary_passive(axis, m.angle.value);
+    Finding agrees = finding(FindingKind::elementary_matrix);
+    agrees.label = m.name.text;
     ClaimResult claim =
         ResultMaker::claim("matrix " + m.name.text + " is the rotation about " +
                                std::string(1, m.axis) + " by " + context.show(m.angle.value),
-                           ClaimKind::setup, m.position, Verdict::proved,
-                           "every entry agrees with the passive rotation of eq. (1)");
+                           ClaimKind::setup, m.position, Verdict::proved, std::move(agrees));
     Entries stated;
     for (std::size_t i = 0; i < 3; ++i) {
       for (std::size_t j = 0; j < 3; ++j) {
         stated[i][j] = m.entries[i][j].value;
         const trig::IdentityVerdict v = context.decide(m.entries[i][j], expected[i][j]);
         if (!v.proved()) {
-          ClaimResult entry = ResultMaker::claim(
-              "", ClaimKind::setup, m.entries[i][j].position, v,
-              entry_name(m.name.text, i, j) + " should be " + context.show(expected[i][j]));
+          Finding wrong = entry_finding(FindingKind::matrix_entry, m.name.text, i, j);
+          wrong.claimed = m.entries[i][j].value;
+          wrong.given = expected[i][j];
+          ClaimResult entry = ResultMaker::claim("", ClaimKind::setup, m.entries[i][j].position, v,
+                                                 std::move(wrong));
           ResultMaker::set_suggestion(entry,
                                       suggestion(Suggestion::Field::expression, expected[i][j]));
           ResultMaker::combine(claim, entry);
@@ -79,59 +86,62 @@ CheckedDerivation check_products(const Context& context,
     const std::size_t column = static_cast<std::size_t>(s.target.text[2] - '1');
     const derivation::Product& product = *products.at(s.product.text);
     if (product.factors.size() != 2) {
-      claims.push_back(ResultMaker::claim(
-          "product " + product.name.text, ClaimKind::structure, product.position, Verdict::unproved,
-          "the kernel checks products of two factors; write longer ones as pairs"));
+      Finding too_long = finding(FindingKind::product_too_long);
+      too_long.label = product.name.text;
+      claims.push_back(ResultMaker::claim("product " + product.name.text, ClaimKind::structure,
+                                          product.position, Verdict::unproved,
+                                          std::move(too_long)));
     } else {
       const std::string& left = product.factors[0].text;
       const std::string& right = product.factors[1].text;
       // Row `row` of the left factor and column `column` of the right one, as
       // stated so far; an entry not yet stated cannot be used.
       std::optional<ex> expected = ex(0);
-      std::string unstated;
+      std::optional<Finding> unstated;
       for (std::size_t k = 0; k < 3; ++k) {
         const auto& x = entries[left][row][k];
         const auto& y = entries[right][k][column];
-        if (!x) unstated = entry_name(left, row, k);
-        if (!y) unstated = entry_name(right, k, column);
+        if (!x) unstated = entry_finding(FindingKind::factor_unstated, left, row, k);
+        if (!y) unstated = entry_finding(FindingKind::factor_unstated, right, k, column);
         if (x && y && expected) *expected += *x * *y;
       }
-      if (!unstated.empty()) {
+      if (unstated) {
         claims.push_back(ResultMaker::claim("factors of " + product.name.text, ClaimKind::structure,
                                             s.instance.position, Verdict::unproved,
-                                            unstated + " is used before a step states it"));
+                                            std::move(*unstated)));
       } else {
         const std::string what = "instance is row " + std::to_string(row + 1) + " of " + left +
                                  " times column " + std::to_string(column + 1) + " of " + right;
+        Finding product_of = finding(FindingKind::row_times_column);
+        product_of.claimed = s.instance.value;
+        product_of.given = expr::expand_or_keep(*expected);
         if (expected->is_equal(s.instance.value)) {
-          claims.push_back(ResultMaker::claim(
-              what, ClaimKind::instance, s.instance.position, Verdict::proved,
-              "it is " + context.show(expr::expand_or_keep(*expected)) + " as written"));
+          claims.push_back(ResultMaker::claim(what, ClaimKind::instance, s.instance.position,
+                                              Verdict::proved, std::move(product_of)));
         } else {
           const trig::IdentityVerdict v = context.decide(s.instance, *expected);
-          ClaimResult c = ResultMaker::claim(
-              what, ClaimKind::instance, s.instance.position,
-              v.proved() ? Verdict::unproved : Verdict::refuted,
-              "row times column gives " + context.show(expr::expand_or_keep(*expected)) +
-                  (v.proved() ? ", equal in value but not as written" : ""),
-              v.proved() ? std::nullopt : v.counterexample());
+          product_of.equal_in_value = v.proved();
+          ClaimResult c = ResultMaker::claim(what, ClaimKind::instance, s.instance.position,
+                                             v.proved() ? Verdict::unproved : Verdict::refuted,
+                                             std::move(product_of),
+                                             v.proved() ? std::nullopt : v.counterexample());
           ResultMaker::set_suggestion(
               c, suggestion(Suggestion::Field::expression, expr::expand_or_keep(*expected)));
           claims.push_back(std::move(c));
         }
       }
     }
-    claims.push_back(ResultMaker::claim("instance = " + context.show(s.result.value),
-                                        ClaimKind::simplification, s.result.position,
-                                        context.decide(s.instance, s.result)));
+    claims.push_back(ResultMaker::claim(
+        "instance = " + context.show(s.result.value), ClaimKind::simplification, s.result.position,
+        context.decide(s.instance, s.result), identity_finding(s.instance.value, s.result.value)));
     if (of_rotation_matrix) {
       claims.push_back(reference_claim(context, reference, s.target.text, row, column,
                                        s.result.value, s.result.position));
       if (ledger.last_was_first()) matrix[row][column] = s.result.value;
     }
     entries[s.product.text][row][column] = s.result.value;
-    steps.push_back(ResultMaker::step(s.id.text, s.equation, s.target.text,
-                                      context.show(s.result.value), s.position, std::move(claims)));
+    steps.push_back(ResultMaker::step(s.id.text, s.equation, s.target.text, s.result.value,
+                                      s.position, std::move(claims)));
   }
   setup.push_back(ledger.coverage());
   return ResultMaker::derivation(std::move(model), std::move(setup), std::move(steps), matrix);

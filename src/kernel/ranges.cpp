@@ -87,25 +87,23 @@ std::map<std::string, std::pair<GiNaC::numeric, GiNaC::numeric>> AngleBox::degre
 AngleBox angle_box(const derivation::Derivation& d) {
   AngleBox box;
   for (const auto& angle : d.angles) {
+    const auto problem = [&](DomainProblem::Kind kind) {
+      return BadDomain(DomainProblem{kind, angle.name.text});
+    };
     const auto bound = [&](const derivation::Expression& e) {
       trig::LinearAngle l;
       try {
         l = trig::linear_angle(e.value);
       } catch (const trig::OutsideFragment&) {
-        throw std::invalid_argument("the domain of " + angle.name.text +
-                                    " is not bounded by multiples of pi");
+        throw problem(DomainProblem::Kind::not_pi_linear);
       }
-      if (!l.terms.empty()) {
-        throw std::invalid_argument("the domain of " + angle.name.text + " must be constant");
-      }
+      if (!l.terms.empty()) throw problem(DomainProblem::Kind::not_constant);
       return l.pi_multiple;
     };
     const auto symbol = d.symbols->find(angle.name.text);
-    if (!symbol) throw std::invalid_argument("angle " + angle.name.text + " is not declared");
+    if (!symbol) throw problem(DomainProblem::Kind::undeclared);
     AngleBox::Bound b{*symbol, bound(angle.lower), bound(angle.upper)};
-    if (!(b.lower < b.upper)) {
-      throw std::invalid_argument("the domain of " + angle.name.text + " is empty");
-    }
+    if (!(b.lower < b.upper)) throw problem(DomainProblem::Kind::empty);
     box.bounds.push_back(b);
   }
   return box;

@@ -15,7 +15,7 @@ namespace {
 // reference UNPROVED; anything else propagates as the bug it is.
 void missing_reference(ReferenceMatrix& r, derivation::SourcePosition position,
                        const std::string& why, std::vector<ClaimResult>& setup) {
-  r.missing.label = r.description;
+  r.missing.convention = r.convention;
   r.missing.detail = why;
   setup.push_back(ResultMaker::claim("reference matrix", ClaimKind::setup, position,
                                      Verdict::unproved, r.missing));
@@ -29,13 +29,12 @@ ReferenceMatrix reference_matrix(const Context& context, std::vector<ClaimResult
   const auto& model = context.model();
   if (!model.reference) return r;
   const auto& spec = *model.reference;
-  std::string angle_names;
+  r.convention = Convention{spec.sequence.text, spec.convention.text, {}};
   std::vector<GiNaC::ex> angles;
   for (const auto& a : spec.angles) {
-    angle_names += (angle_names.empty() ? "" : ", ") + a.text;
+    r.convention->angles.push_back(a.text);
     if (auto s = model.symbols->find(a.text)) angles.emplace_back(*s);
   }
-  r.description = spec.sequence.text + " " + spec.convention.text + ", passive, in " + angle_names;
   // The loader accepts only declared angles and axis letters: anything else
   // is a bug, not a verdict.
   if (angles.size() != spec.angles.size()) {
@@ -65,7 +64,7 @@ ClaimResult reference_claim(const Context& context, const ReferenceMatrix& refer
   }
   const GiNaC::ex& entry = (*reference.matrix)[row][column];
   Finding f = finding(FindingKind::reference_gives);
-  f.label = reference.description;
+  f.convention = reference.convention;
   f.claimed = value;
   f.given = entry;
   return ResultMaker::claim(what, ClaimKind::matrix, position, context.decide(value, entry),

@@ -28,24 +28,6 @@ ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
                verdict.counterexample());
 }
 
-ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
-                               derivation::SourcePosition position, Verdict verdict,
-                               std::string note, std::optional<trig::Counterexample> counterexample,
-                               std::optional<Suggestion> suggestion) {
-  Finding finding;
-  finding.note = std::move(note);
-  return claim(std::move(what), kind, position, verdict, std::move(finding),
-               std::move(counterexample), std::move(suggestion));
-}
-
-ClaimResult ResultMaker::claim(std::string what, ClaimKind kind,
-                               derivation::SourcePosition position,
-                               const trig::IdentityVerdict& verdict, const std::string& note) {
-  Finding finding;
-  finding.note = note;
-  return claim(std::move(what), kind, position, verdict, std::move(finding));
-}
-
 void ResultMaker::set_suggestion(ClaimResult& claim, Suggestion suggestion) {
   claim.suggestion_ = std::move(suggestion);
 }
@@ -110,7 +92,7 @@ void ResultMaker::set_consequence(ClaimResult& claim, std::size_t cause) {
 }
 
 StepResult ResultMaker::step(const std::string& id, const std::string& equation,
-                             const std::string& target, const std::string& result,
+                             const std::string& target, const GiNaC::ex& result,
                              derivation::SourcePosition position, std::vector<ClaimResult> claims) {
   mark_consequences(claims);
   StepResult s;
@@ -141,8 +123,10 @@ CheckedDerivation ResultMaker::derivation(
   d.steps_ = std::move(steps);
   // The findings are printed with the derivation's symbols.
   for (auto& c : d.setup_) c.symbols_ = d.model_->symbols;
-  for (auto& s : d.steps_)
+  for (auto& s : d.steps_) {
+    s.symbols_ = d.model_->symbols;
     for (auto& c : s.claims_) c.symbols_ = d.model_->symbols;
+  }
   d.matrix_ = matrix;
   return d;
 }
@@ -159,7 +143,7 @@ OverallVerdict ResultMaker::overall(const std::vector<const CheckedDerivation*>&
 }
 
 Comparison ResultMaker::comparison(std::string entry, std::string matrix,
-                                   std::vector<std::pair<std::string, std::string>> values,
+                                   std::vector<std::pair<std::string, GiNaC::ex>> values,
                                    ClaimResult claim,
                                    std::shared_ptr<const expr::SymbolTable> symbols) {
   claim.symbols_ = std::move(symbols);

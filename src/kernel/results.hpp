@@ -14,8 +14,8 @@
 
 #include "derivation/model.hpp"
 #include "expr/symbol_table.hpp"
+#include "kernel/findings.hpp"
 #include "sphere/construction.hpp"
-#include "sphere/rules.hpp"
 #include "trig/verdict.hpp"
 
 namespace dc::kernel {
@@ -47,130 +47,6 @@ struct Rewrite {
   GiNaC::ex from;
   GiNaC::ex to;
   cln::cl_RA pi_multiple;  ///< the shift of the angle, in units of pi
-};
-
-/// How one check of a claim came out: what was compared with what, by
-/// which procedure. The kernel says nothing in words; report/claim_message.*
-/// words each kind (docs/architecture.md, "From the kernel to the report").
-/// `points` are the labels the kind names, in the order given at each kind.
-enum class FindingKind {
-  note,                   ///< not yet structured: `note` holds the kernel's words
-  construction_built,     ///< every point built exactly (Rodrigues' formula)
-  construction_failed,    ///< `detail`: why, in the sphere or trig layer's words
-  construction_missing,   ///< a step's checks need the construction, not built
-  domain_invalid,         ///< `detail`: why the declared domains are not a box
-  side_cosine,            ///< points {A, B}: cos(claimed) against `given` = A.B;
-                          ///< `normal_form` = cos(claimed) normalized, when refuted
-  range,                  ///< `claimed` in [0°, 180°] over the domain: `range`
-  right_angle,            ///< points {A, C, B}: A.B against (C.A)(C.B) = `given`
-  angle_is_right,         ///< points {A, C, B}: `claimed` is 90°, so N = 0, where
-                          ///< N = A.B - (C.A)(C.B)
-  angle_with_sides,       ///< points {A, C, B}: cos(claimed) sin CA sin CB against N;
-                          ///< `sides` = CA, CB
-  angle_squares,          ///< points {A, C, B}: cos^2(claimed) sin^2 CA sin^2 CB
-                          ///< against N^2 (refutes only)
-  angle_or_supplement,    ///< points {A, C, B}: the squares hold, so `claimed` or
-                          ///< its supplement
-  angle_undecided,        ///< points {A, C, B}: the squares were not decided
-  pole,                   ///< points {P}: each point of the equator is 90° from P
-  pole_point,             ///< points {P, Q}: P.Q = 0 failed
-  target_arc,             ///< points {A, B, new axis, old axis}; `label` the target
-  triangle_side,          ///< points {third vertex} when the arc is a side, else {}
-  identity,               ///< `claimed` = `given`, the decider's words only
-  construction_gives,     ///< `claimed` against `given`, the construction's cosine
-  reference_gives,        ///< `claimed` against `given`, the product of rotations;
-                          ///< `label` the reference convention
-  reference_missing,      ///< `label` the convention (empty: none declared),
-                          ///< `detail` why it could not be computed
-  rule_unknown,           ///< `label` the rule as written
-  right_triangle,         ///< points {A, B, C}: A.B against (C.A)(C.B), right angle at C
-  right_angle_unstated,   ///< points {C}: the rule's right angle not claimed;
-                          ///< `construction_proves` whether it holds
-  angle_unstated,         ///< points {A, C, B}: the rule's angle at C not claimed
-  angle_not_enclosed,     ///< points {A, C, B, X, Y}: the angle XCY is not at AB's opposite
-  angle_enclosed,         ///< points {A, C, B, X, Y}: the angle XCY is enclosed by CA, CB
-  great_circle,           ///< points {A, B, C}: det(A, B, C) = 0
-  great_circle_unstated,  ///< points {A, B, C}: not stated by a pole claim
-  between_unstated,       ///< points {A, B}, `between`; `given` the arc AB it implies
-  between_claimed,        ///< points {A, B}; `claimed` the step's AB, `given` the
-                          ///< arc implied (equal or not)
-  rule_instance,          ///< the instance against the rule applied: `instance`
-};
-
-/// A claimed value's range over the declared box, in units of pi.
-struct RangeFacts {
-  bool linear = false;  ///< false: not linear in the angles, so not checked
-  bool strict = false;  ///< (0°, 180°) rather than [0°, 180°]
-  cln::cl_RA low = 0;   ///< the corner values: equal when the value is constant
-  cln::cl_RA high = 0;
-};
-
-/// The order an arc rule needs: `middle` lies between `from` and `to`.
-struct Betweenness {
-  std::string middle, from, to;
-};
-
-/// The rule applied to the step's claims, against the instance written.
-struct RuleInstance {
-  enum class Outcome {
-    missing_side,    ///< points {C, X}: the side CX the rule needs is not claimed
-    no_angle,        ///< points {C}: no angle at C is claimed
-    missing_arcs,    ///< points {A, B, C}: the arcs AC and BC are not claimed
-    same_formula,    ///< the rule gives exactly the instance
-    equal_in_value,  ///< the rule gives an equal value, not the same formula
-    differs,         ///< the rule gives another value
-  };
-  sphere::Rule rule = sphere::Rule::right_triangle;
-  Outcome outcome = Outcome::missing_side;
-  /// Right triangle: points {C, A, B}, inputs the legs CA, CB. Law of
-  /// cosines: the same, inputs CA, CB and the angle. Arc rules: points
-  /// {A, B, P, Q, C}, AB = PC +/- QC.
-  std::vector<std::string> points;
-  std::vector<GiNaC::ex> inputs;
-  std::optional<GiNaC::ex> expected;  ///< what the rule gives
-};
-
-struct Finding {
-  FindingKind kind = FindingKind::note;
-  Verdict verdict = Verdict::unproved;
-  std::vector<std::string> points;
-  std::optional<GiNaC::ex> claimed;      ///< the claim's side of the comparison
-  std::optional<GiNaC::ex> normal_form;  ///< `claimed` in the kernel's normal form
-  std::optional<GiNaC::ex> given;        ///< the construction's or rule's side
-  std::vector<GiNaC::ex> sides;          ///< the sides an angle was decided with
-  bool construction_proves = false;
-  std::string label;   ///< a name from the model (a target, a rule, a convention)
-  std::string detail;  ///< a lower layer's account of a failure, in its words
-  std::string note;    ///< the kernel's own words, for kinds not yet structured
-  /// The identity decider's account (trig::IdentityVerdict::reason(), trig's
-  /// words), when this finding was decided by it.
-  std::optional<std::string> decider_reason;
-  std::optional<RangeFacts> range;
-  std::optional<Betweenness> between;
-  std::optional<RuleInstance> instance;
-};
-
-/// A corrected claim the kernel offers: which field of the file to change
-/// and to what.
-struct Suggestion {
-  enum class Field {
-    angle_value,     ///< the claim's value, an angle: `value`
-    expression,      ///< the stated expression (a result, an entry): `value`
-    arc,             ///< the arc's points: `points`
-    right_angle,     ///< a right-angle claim: `points`
-    angle,           ///< an angle claim: `points`
-    pole,            ///< a pole claim: `points` = {pole, equator...}
-    arc_with_value,  ///< an arc claim with its value: `points`, `value`
-    rule,            ///< the rule: `name`
-    target,          ///< the target entry: `name`
-  };
-  Field field = Field::angle_value;
-  std::optional<GiNaC::ex> value;
-  std::vector<std::string> points;
-  std::string name;
-  /// PROVED: the kernel proved the corrected claim. UNPROVED: the claim to
-  /// add (a hypothesis not stated, the rule's own instance), not a proof.
-  Verdict verdict = Verdict::proved;
 };
 
 class [[nodiscard]] ClaimResult {
@@ -221,8 +97,11 @@ class [[nodiscard]] StepResult {
   [[nodiscard]] const std::string& id() const { return id_; }
   [[nodiscard]] const std::string& equation() const { return equation_; }
   [[nodiscard]] const std::string& target() const { return target_; }
-  /// The stated result, printed deterministically in the expression syntax.
-  [[nodiscard]] const std::string& result() const { return result_; }
+  /// The stated result (report::step_result_text prints it).
+  [[nodiscard]] const GiNaC::ex& result() const { return result_; }
+  /// The symbols result() is in (the derivation's); null only for a step
+  /// not yet in a derivation.
+  [[nodiscard]] const std::shared_ptr<const expr::SymbolTable>& symbols() const { return symbols_; }
   [[nodiscard]] const derivation::SourcePosition& position() const { return position_; }
   /// PROVED when every claim is; REFUTED when one is; UNPROVED otherwise.
   [[nodiscard]] Verdict verdict() const { return verdict_; }
@@ -241,7 +120,9 @@ class [[nodiscard]] StepResult {
  private:
   friend class detail::ResultMaker;
   StepResult() = default;
-  std::string id_, equation_, target_, result_;
+  std::string id_, equation_, target_;
+  GiNaC::ex result_;
+  std::shared_ptr<const expr::SymbolTable> symbols_;
   derivation::SourcePosition position_;
   Verdict verdict_ = Verdict::unproved;
   std::vector<ClaimResult> claims_;
@@ -295,8 +176,10 @@ class [[nodiscard]] Comparison {
   /// The rotation convention compared, e.g. "xyz intrinsic (omega, phi, kappa)";
   /// empty for derivations that declare no reference.
   [[nodiscard]] const std::string& matrix() const { return matrix_; }
-  /// (method, value printed) for each derivation stating the entry.
-  [[nodiscard]] const std::vector<std::pair<std::string, std::string>>& values() const {
+  /// (method, value) for each derivation stating the entry, the value in
+  /// the comparison's common symbols, claim().symbols()
+  /// (report::compared_values prints them).
+  [[nodiscard]] const std::vector<std::pair<std::string, GiNaC::ex>>& values() const {
     return values_;
   }
   [[nodiscard]] const ClaimResult& claim() const { return *claim_; }
@@ -306,7 +189,7 @@ class [[nodiscard]] Comparison {
   Comparison() = default;
   std::string entry_;
   std::string matrix_;
-  std::vector<std::pair<std::string, std::string>> values_;
+  std::vector<std::pair<std::string, GiNaC::ex>> values_;
   std::shared_ptr<ClaimResult> claim_;
 };
 

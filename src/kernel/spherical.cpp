@@ -84,9 +84,9 @@ std::vector<ClaimResult> SphericalChecker::build() {
     f.detail = failure;
     setup.push_back(ResultMaker::claim(what, ClaimKind::setup, where, Verdict::unproved, f));
   }
-  if (!context_.box_valid()) {
+  if (context_.box_problem()) {
     Finding f = finding(FindingKind::domain_invalid);
-    f.detail = context_.box_error();
+    f.domain = context_.box_problem();
     setup.push_back(
         ResultMaker::claim("domain of the angles", ClaimKind::setup, {1, 1}, Verdict::unproved, f));
   }
@@ -324,7 +324,7 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
     claims.push_back(ResultMaker::claim("construction", ClaimKind::structure, s.position,
                                         Verdict::unproved,
                                         finding(FindingKind::construction_missing)));
-    return ResultMaker::step(s.id.text, s.equation, s.target.text, result_text, s.position,
+    return ResultMaker::step(s.id.text, s.equation, s.target.text, s.result.value, s.position,
                              std::move(claims));
   }
   // Structure: the arc is the target's, and a side of the triangle.
@@ -393,7 +393,7 @@ StepResult SphericalChecker::check_claims(const SphericalStep& s,
   claims.push_back(reference_claim(context_, reference_, s.target.text,
                                    static_cast<std::size_t>(row), static_cast<std::size_t>(column),
                                    s.result.value, s.result.position));
-  return ResultMaker::step(s.id.text, s.equation, s.target.text, result_text, s.position,
+  return ResultMaker::step(s.id.text, s.equation, s.target.text, s.result.value, s.position,
                            std::move(claims));
 }
 

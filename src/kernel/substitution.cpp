@@ -36,11 +36,10 @@ void add_coefficient_claims(const Context& context, const ReferenceMatrix& refer
                            d.coordinates[1].text + ", " + d.coordinates[2].text;
   const std::optional<ex> expanded = expr::bounded_expand(s.expanded.value);
   if (!expanded) {
-    claims.push_back(
-        ResultMaker::claim(what, ClaimKind::structure, s.expanded.position, Verdict::unproved,
-                           "the expanded form is too large to expand (over " +
-                               std::to_string(static_cast<long>(expr::max_expanded_terms)) +
-                               " terms), so its coefficients cannot be read"));
+    Finding too_large = finding(FindingKind::too_large_to_expand);
+    too_large.limit = static_cast<std::size_t>(expr::max_expanded_terms);
+    claims.push_back(ResultMaker::claim(what, ClaimKind::structure, s.expanded.position,
+                                        Verdict::unproved, std::move(too_large)));
     return;
   }
   ex linear = 0;
@@ -51,7 +50,8 @@ void add_coefficient_claims(const Context& context, const ReferenceMatrix& refer
     linear += coefficients[j] * c;
   }
   claims.push_back(ResultMaker::claim(what, ClaimKind::structure, s.expanded.position,
-                                      context.decide(s.expanded, linear)));
+                                      context.decide(s.expanded, linear),
+                                      identity_finding(s.expanded.value, linear)));
   for (std::size_t j = 0; j < 3; ++j) {
     const std::string target = "a" + std::to_string(row + 1) + std::to_string(j + 1);
     claims.push_back(
@@ -77,12 +77,14 @@ CheckedDerivation check_substitution(const Context& context,
         if (r.to[i].text == name.text) row = i;
       ex expected = 0;
       for (std::size_t k = 0; k < 3; ++k) expected += m[row][k] * symbol_of(d, r.from[k].text);
+      Finding rotation = finding(FindingKind::plane_rotation);
+      rotation.label = name.text;
+      rotation.claimed = value.value;
+      rotation.given = expr::expand_or_keep(expected);
       ClaimResult claim = ResultMaker::claim(
           name.text + " = " + context.show(value.value) + " is the rotation of axes about " +
               std::string(1, r.axis) + " by " + context.show(r.angle.value),
-          ClaimKind::setup, value.position, context.decide(value, expected),
-          "plane analytic geometry gives " + name.text + " = " +
-              context.show(expr::expand_or_keep(expected)));
+          ClaimKind::setup, value.position, context.decide(value, expected), std::move(rotation));
       if (claim.verdict() != Verdict::proved) {
         ResultMaker::set_suggestion(
             claim, suggestion(Suggestion::Field::expression, expr::expand_or_keep(expected)));
@@ -105,11 +107,13 @@ CheckedDerivation check_substitution(const Context& context,
       for (const auto& [name, value] : r->equations) back[symbol_of(d, name.text)] = value.value;
       substituted = substituted.subs(back);
     }
+    Finding gives = finding(FindingKind::substitution_gives);
+    gives.claimed = s.expanded.value;
+    gives.given = expr::expand_or_keep(substituted);
     claims.push_back(ResultMaker::claim(
         "substituting the plane rotations into " + s.defines.text + " gives the expanded form",
         ClaimKind::simplification, s.expanded.position,
-        context.decide(substituted, s.expanded.value),
-        "substitution gives " + context.show(expr::expand_or_keep(substituted))));
+        context.decide(substituted, s.expanded.value), std::move(gives)));
 
     std::size_t row = 0;
     for (std::size_t i = 0; i < 3; ++i)
@@ -120,9 +124,8 @@ CheckedDerivation check_substitution(const Context& context,
       if (auto structure = ledger.record(s.id, entry)) claims.push_back(std::move(*structure));
     }
     add_coefficient_claims(context, reference, s, row, claims, matrix[row]);
-    steps.push_back(ResultMaker::step(s.id.text, s.equation, s.defines.text,
-                                      context.show(s.expanded.value), s.position,
-                                      std::move(claims)));
+    steps.push_back(ResultMaker::step(s.id.text, s.equation, s.defines.text, s.expanded.value,
+                                      s.position, std::move(claims)));
   }
   setup.push_back(ledger.coverage());
   return ResultMaker::derivation(std::move(model), std::move(setup), std::move(steps), matrix);

@@ -57,6 +57,98 @@ std::string range_text(const Finding& f, const Printer& print) {
   return takes + (f.verdict == kernel::Verdict::proved ? ", inside " : ", not inside ") + interval;
 }
 
+// "R[1,2]": a matrix entry, 1-based as the file writes it.
+std::string entry_text(const Finding& f) {
+  return f.label + "[" + std::to_string(f.entry->row + 1) + "," +
+         std::to_string(f.entry->column + 1) + "]";
+}
+
+// "a11, a12 and a13".
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
+// "xyz intrinsic, passive, in omega, phi, kappa".
+std::string convention_text(const kernel::Convention& c) {
+  std::string angles;
+  for (const auto& a : c.angles) angles += (angles.empty() ? "" : ", ") + a;
+  return c.sequence + " " + c.convention + ", passive, in " + angles;
+}
+
+std::string domain_text(const kernel::DomainProblem& d) {
+  using Kind = kernel::DomainProblem::Kind;
+  switch (d.kind) {
+    case Kind::undeclared:
+      return "angle " + d.angle + " is not declared";
+    case Kind::not_pi_linear:
+      return "the domain of " + d.angle + " is not bounded by multiples of pi";
+    case Kind::not_constant:
+      return "the domain of " + d.angle + " must be constant";
+    case Kind::empty:
+      return "the domain of " + d.angle + " is empty";
+  }
+  return "the domain of " + d.angle + " is not a box";
+}
+
+std::string coverage_text(const kernel::Coverage& c) {
+  const std::size_t derived = c.wanted - c.missing.size();
+  if (c.missing.empty()) {
+    return c.declared ? "each of the " + std::to_string(c.wanted) +
+                            " declared entries is derived exactly once"
+                      : "each entry a11 to a33 is derived exactly once";
+  }
+  const std::string count = std::to_string(derived) + " of the " + std::to_string(c.wanted) +
+                            (c.declared ? " declared" : "") + " entries";
+  return joined(c.missing) + (c.missing.size() == 1 ? " is" : " are") +
+         " not derived (the file derives " + count +
+         (c.declared ? ")" : "; declare `derives = [...]` to derive a subset)");
+}
+
+// The findings of the matrix-product and substitution methods, of
+// completeness and of the comparison of the methods.
+std::string method_text(const Finding& f, const Printer& print) {
+  switch (f.kind) {
+    case FindingKind::elementary_matrix:
+      return "every entry agrees with the passive rotation of eq. (1)";
+    case FindingKind::matrix_entry:
+      return entry_text(f) + " should be " + print.show(*f.given);
+    case FindingKind::product_too_long:
+      return "the kernel checks products of two factors; write longer ones as pairs";
+    case FindingKind::factor_unstated:
+      return entry_text(f) + " is used before a step states it";
+    case FindingKind::row_times_column:
+      if (f.verdict == kernel::Verdict::proved)
+        return "it is " + print.show(*f.given) + " as written";
+      return "row times column gives " + print.show(*f.given) +
+             (f.equal_in_value ? ", equal in value but not as written" : "");
+    case FindingKind::plane_rotation:
+      return "plane analytic geometry gives " + f.label + " = " + print.show(*f.given);
+    case FindingKind::substitution_gives:
+      return "substitution gives " + print.show(*f.given);
+    case FindingKind::too_large_to_expand:
+      return "the expanded form is too large to expand (over " + std::to_string(f.limit) +
+             " terms), so its coefficients cannot be read";
+    case FindingKind::derived_twice:
+      return f.label + " is derived twice: first by step '" + f.names[0] + "' (line " +
+             std::to_string(f.line) + "), again by step '" + f.names[1] +
+             "'; each entry is derived exactly once";
+    case FindingKind::not_declared:
+      return f.label + " is not in the file's `derives` (line " + std::to_string(f.line) +
+             "); add it there or remove the step";
+    case FindingKind::entries_derived:
+      return coverage_text(*f.coverage);
+    case FindingKind::methods_agree:
+      return "every method states the same " + f.label;
+    case FindingKind::methods_differ:
+      return f.names[0] + " against " + f.names[1];
+    default:
+      return "";  // the other kinds are worded by body()
+  }
+}
+
 std::string instance_text(const RuleInstance& r, const Printer& print) {
   const auto& p = r.points;
   using Outcome = RuleInstance::Outcome;
@@ -100,8 +192,6 @@ std::string instance_text(const RuleInstance& r, const Printer& print) {
 std::string body(const Finding& f, const Printer& print) {
   const auto& p = f.points;
   switch (f.kind) {
-    case FindingKind::note:
-      return f.note;
     case FindingKind::construction_built:
       return "every point built exactly as a unit vector by rotations (Rodrigues' formula)";
     case FindingKind::construction_failed:
@@ -109,7 +199,7 @@ std::string body(const Finding& f, const Printer& print) {
     case FindingKind::construction_missing:
       return "the construction was not built";
     case FindingKind::domain_invalid:
-      return f.detail;
+      return domain_text(*f.domain);
     case FindingKind::side_cosine:
       // What the claim gives, and what the geometry does.
       if (f.normal_form) {
@@ -153,11 +243,12 @@ std::string body(const Finding& f, const Printer& print) {
     case FindingKind::construction_gives:
       return "the construction gives " + print.show(*f.given);
     case FindingKind::reference_gives:
-      return "the product of elementary rotations (" + f.label + ") gives " + print.show(*f.given);
+      return "the product of elementary rotations (" + convention_text(*f.convention) + ") gives " +
+             print.show(*f.given);
     case FindingKind::reference_missing:
-      return f.label.empty()
-                 ? "the derivation declares no reference convention"
-                 : "the reference matrix (" + f.label + ") could not be computed: " + f.detail;
+      return !f.convention ? "the derivation declares no reference convention"
+                           : "the reference matrix (" + convention_text(*f.convention) +
+                                 ") could not be computed: " + f.detail;
     case FindingKind::rule_unknown:
       return "unknown rule";
     case FindingKind::right_triangle:
@@ -194,8 +285,22 @@ std::string body(const Finding& f, const Printer& print) {
                        ", not " + print.angle(*f.given);
     case FindingKind::rule_instance:
       return instance_text(*f.instance, print);
+    case FindingKind::elementary_matrix:
+    case FindingKind::matrix_entry:
+    case FindingKind::product_too_long:
+    case FindingKind::factor_unstated:
+    case FindingKind::row_times_column:
+    case FindingKind::plane_rotation:
+    case FindingKind::substitution_gives:
+    case FindingKind::too_large_to_expand:
+    case FindingKind::derived_twice:
+    case FindingKind::not_declared:
+    case FindingKind::entries_derived:
+    case FindingKind::methods_agree:
+    case FindingKind::methods_differ:
+      return method_text(f, print);
   }
-  return f.note;
+  return "";
 }
 
 std::string finding_in(const Finding& f, const Printer& print) {

@@ -1,11 +1,27 @@
 #include "report/claim_text.hpp"
 
+#include "expr/printer.hpp"
+
 namespace dc::report {
 
 std::string step_label(const kernel::StepResult& step) {
   if (step.equation().empty()) return step.target();
   if (step.target().empty()) return step.equation();
   return step.equation() + " " + step.target();
+}
+
+std::string step_result_text(const kernel::StepResult& step) {
+  return step.symbols() ? expr::print(step.result(), *step.symbols())
+                        : expr::describe(step.result());
+}
+
+std::vector<std::pair<std::string, std::string>> compared_values(
+    const kernel::Comparison& comparison) {
+  const auto& symbols = comparison.claim().symbols();
+  std::vector<std::pair<std::string, std::string>> printed;
+  for (const auto& [method, value] : comparison.values())
+    printed.emplace_back(method, symbols ? expr::print(value, *symbols) : expr::describe(value));
+  return printed;
 }
 
 const char* kind_name(kernel::ClaimKind kind) {

@@ -14,6 +14,13 @@ namespace dc::report {
 /// "(3) a31": the step's equation and target; whichever is empty is left out.
 [[nodiscard]] std::string step_label(const kernel::StepResult& step);
 
+/// The step's stated result in the expression syntax, with its symbols.
+[[nodiscard]] std::string step_result_text(const kernel::StepResult& step);
+
+/// (method, value printed) for each derivation the comparison compares.
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> compared_values(
+    const kernel::Comparison& comparison);
+
 /// "side", "right_angle", ...: the JSON names of the claim kinds.
 [[nodiscard]] const char* kind_name(kernel::ClaimKind kind);
 

@@ -402,13 +402,13 @@ void comparison(Document& doc, const VerificationReport& report, const std::stri
   }
   std::vector<std::vector<Paragraph>> rows{{{text("Entry")}}};
   std::vector<std::string> methods;
-  for (const auto& [method, value] : compared.front()->values()) methods.push_back(method);
+  for (const auto& [method, value] : compared_values(*compared.front())) methods.push_back(method);
   for (const auto& m : methods) rows[0].push_back({text(m)});
   rows[0].push_back({text("Equal")});
   for (const auto* cp : compared) {
     const auto& c = *cp;
     std::vector<Paragraph> row{{math(entry_latex(c.entry()))}};
-    for (const auto& [method, value] : c.values()) row.push_back({code(value)});
+    for (const auto& [method, value] : compared_values(c)) row.push_back({code(value)});
     row.push_back({verdict_span(c.claim().verdict())});
     rows.push_back(std::move(row));
   }

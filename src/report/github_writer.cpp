@@ -105,7 +105,8 @@ void write_github(std::ostream& out, const VerificationReport& report) {
       const auto& claim = c.claim();
       if (claim.verdict() == kernel::Verdict::proved) continue;
       std::string message = annotation_text(claim, {});
-      for (const auto& [method, value] : c.values()) message += "\n" + method + ": " + value;
+      for (const auto& [method, value] : compared_values(c))
+        message += "\n" + method + ": " + value;
       error_command(out, file, 1, 1,
                     std::string(trig::to_string(claim.verdict())) + " comparison " + c.entry(),
                     message);

@@ -40,7 +40,7 @@ Json step_json(const kernel::StepResult& s) {
               {"equation", s.equation()},
               {"target", s.target()},
               {"verdict", trig::to_string(s.verdict())},
-              {"result", s.result()},
+              {"result", step_result_text(s)},
               {"position", position(s.position())},
               {"claims", claims_json(s.claims())}};
 }
@@ -60,7 +60,7 @@ Json derivation_json(const CheckedFile& f) {
 
 Json comparison_json(const kernel::Comparison& c) {
   Json values = Json::object();
-  for (const auto& [method, value] : c.values()) {
+  for (const auto& [method, value] : compared_values(c)) {
     // Two files of one method would share a key; number the later ones.
     std::string key = method;
     for (int n = 2; values.contains(key); ++n) key = method + "#" + std::to_string(n);

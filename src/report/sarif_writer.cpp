@@ -110,7 +110,7 @@ Json results_json(const VerificationReport& report) {
       const std::string& file = report.files.front().path;
       for (const auto* claim : failing_claims(claims)) {
         std::string text = annotation_text("comparison " + c.entry(), *claim, {});
-        for (const auto& [method, value] : c.values()) text += "\n" + method + ": " + value;
+        for (const auto& [method, value] : compared_values(c)) text += "\n" + method + ": " + value;
         const std::string rule =
             claim->verdict() == kernel::Verdict::refuted ? "refuted" : "unproved";
         results.push_back(result_json(rule, text, Json::array({location_json(file, 1, 1)})));

@@ -38,8 +38,8 @@ void write_steps(std::ostream& out, const CheckedFile& file, const TextOptions& 
   }
   for (const auto& s : steps) {
     out << "  " << padded(s.equation(), equation_width) << "  " << padded(s.target(), target_width)
-        << "  " << padded(trig::to_string(s.verdict()), verdict_width) << "  " << s.result()
-        << '\n';
+        << "  " << padded(trig::to_string(s.verdict()), verdict_width) << "  "
+        << step_result_text(s) << '\n';
     for (const auto& c : s.claims()) {
       if (shown(c, options)) write_claim(out, claim_indent, file.path, c, s.claims());
     }
@@ -96,7 +96,8 @@ void write_comparisons(std::ostream& out, const VerificationReport& report,
     if (!shown(claim, options)) continue;
     out << "comparison " << c.entry() << ": " << trig::to_string(claim.verdict()) << ": "
         << what_and_message(claim) << '\n';
-    for (const auto& [method, value] : c.values()) out << "    " << method << ": " << value << '\n';
+    for (const auto& [method, value] : compared_values(c))
+      out << "    " << method << ": " << value << '\n';
     for (const auto& d : claim_details(claim, {})) out << "    " << d << '\n';
   }
   for (const auto& [matrix, group] : groups)

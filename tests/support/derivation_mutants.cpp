@@ -1,9 +1,13 @@
 #include "support/derivation_mutants.hpp"
 
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
+
+#include "derivation/loader.hpp"
 #include "support/test_support.hpp"
 
 namespace dc::test {
@@ -14,6 +18,36 @@ std::string read_source(const std::string& relative) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+kernel::CheckedDerivation check_text(const std::string& text, const kernel::CheckOptions& options) {
+  return kernel::check(
+      std::make_shared<derivation::Derivation>(derivation::load_text(text, "mutant.toml")),
+      options);
+}
+
+kernel::CheckedDerivation check_mutant(const std::string& relative, const std::string& from,
+                                       const std::string& to, const kernel::CheckOptions& options) {
+  std::string text = read_source(relative);
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return check_text(text, options);
+}
+
+const kernel::StepResult& step(const kernel::CheckedDerivation& d, const std::string& id) {
+  for (const auto& s : d.steps())
+    if (s.id() == id) return s;
+  ADD_FAILURE() << "no step " << id;
+  return d.steps().front();
+}
+
+const kernel::ClaimResult& claim(const kernel::StepResult& s, kernel::ClaimKind kind,
+                                 const std::string& what) {
+  for (const auto& c : s.claims())
+    if (c.kind() == kind && c.what().find(what) != std::string::npos) return c;
+  ADD_FAILURE() << "no claim '" << what << "' in step " << s.id();
+  return s.claims().front();
 }
 
 std::size_t offset_of(const std::string& text, derivation::SourcePosition p) {

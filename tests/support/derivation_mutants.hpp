@@ -1,6 +1,7 @@
 #pragma once
 // Helpers for the tests that mutate a derivation file's text: where an
-// expression stands in the file, which steps fail, and every one-sign flip.
+// expression stands in the file, checking a mutant, finding its steps and
+// claims, which steps fail, and every one-sign flip.
 
 #include <cstddef>
 #include <set>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "derivation/model.hpp"
+#include "kernel/check.hpp"
 #include "kernel/results.hpp"
 
 namespace dc::test {
@@ -17,6 +19,26 @@ std::string read_source(const std::string& relative);
 
 /// Byte offset of a 1-based line and code-point column in `text`.
 std::size_t offset_of(const std::string& text, derivation::SourcePosition p);
+
+/// `text` (a whole derivation file) loaded as "mutant.toml" and checked.
+kernel::CheckedDerivation check_text(const std::string& text,
+                                     const kernel::CheckOptions& options = {});
+
+/// The shipped file `relative` with its first `from` replaced by `to`
+/// (a test failure when `from` is not in it), checked; "" for "" checks
+/// the file as shipped.
+kernel::CheckedDerivation check_mutant(const std::string& relative, const std::string& from,
+                                       const std::string& to,
+                                       const kernel::CheckOptions& options = {});
+
+/// The step of `d` with id `id` (a test failure, and the first step, when
+/// there is none).
+const kernel::StepResult& step(const kernel::CheckedDerivation& d, const std::string& id);
+
+/// The first claim of `s` of `kind` whose what() contains `what` (a test
+/// failure, and the first claim, when there is none).
+const kernel::ClaimResult& claim(const kernel::StepResult& s, kernel::ClaimKind kind,
+                                 const std::string& what = "");
 
 /// Ids of the steps of `d` that are not PROVED.
 std::set<std::string> failing_steps(const kernel::CheckedDerivation& d);

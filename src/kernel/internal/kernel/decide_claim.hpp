@@ -5,6 +5,7 @@
 // Internal to the kernel: deciding identities with the derivation's domain
 // and budget, and printing expressions with its symbol table.
 
+#include <optional>
 #include <string>
 
 #include <ginac/ginac.h>
@@ -42,8 +43,8 @@ class Context {
   /// An angle, with multiples of pi in degrees: "90deg - phi".
   [[nodiscard]] std::string show_angle(const GiNaC::ex& e) const;
   [[nodiscard]] const AngleBox& box() const { return box_; }
-  [[nodiscard]] bool box_valid() const { return box_error_.empty(); }
-  [[nodiscard]] const std::string& box_error() const { return box_error_; }
+  /// Why the declared domains are not a box, if they are not.
+  [[nodiscard]] const std::optional<DomainProblem>& box_problem() const { return box_problem_; }
   [[nodiscard]] const derivation::Derivation& model() const { return model_; }
   [[nodiscard]] const CheckOptions& options() const { return options_; }
 
@@ -51,8 +52,8 @@ class Context {
   const derivation::Derivation& model_;
   CheckOptions options_;
   trig::WorkPool& pool_;
-  // box_error_ before box_: box_'s initializer writes it.
-  std::string box_error_;
+  // box_problem_ before box_: box_'s initializer writes it.
+  std::optional<DomainProblem> box_problem_;
   AngleBox box_;
   trig::IdentityDecider decider_;
   trig::IdentityDecider display_decider_;

@@ -32,8 +32,13 @@ struct AngleBox {
   [[nodiscard]] std::map<std::string, std::pair<GiNaC::numeric, GiNaC::numeric>> degrees() const;
 };
 
-/// Reads the declared domains. Throws std::invalid_argument naming the angle
-/// when a bound is not a constant multiple of pi or lower >= upper.
+/// What angle_box throws: the declared domains are not a box.
+struct BadDomain {
+  DomainProblem problem;
+};
+
+/// Reads the declared domains. Throws BadDomain, naming the angle, when a
+/// bound is not a constant multiple of pi or lower >= upper.
 [[nodiscard]] AngleBox angle_box(const derivation::Derivation& d);
 
 struct RangeCheck {

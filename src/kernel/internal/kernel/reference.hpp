@@ -19,9 +19,9 @@ namespace dc::kernel::detail {
 
 struct ReferenceMatrix {
   std::optional<methods::Matrix3> matrix;
-  std::string description;  ///< e.g. "xyz intrinsic, passive, in omega, phi, kappa"
-  /// Why there is none: the reference_missing finding (its label empty
-  /// when the derivation declares no convention).
+  std::optional<Convention> convention;  ///< as declared; none without a reference
+  /// Why there is none: the reference_missing finding (without a
+  /// convention when the derivation declares none).
   Finding missing;
 };
 

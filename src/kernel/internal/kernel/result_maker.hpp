@@ -27,13 +27,6 @@ class ResultMaker {
   /// counterexample carried over into `finding`.
   static ClaimResult claim(std::string what, ClaimKind kind, derivation::SourcePosition position,
                            const trig::IdentityVerdict& verdict, Finding finding);
-  /// The same for the claims not yet structured: `note` is their wording.
-  static ClaimResult claim(std::string what, ClaimKind kind, derivation::SourcePosition position,
-                           Verdict verdict, std::string note,
-                           std::optional<trig::Counterexample> counterexample = std::nullopt,
-                           std::optional<Suggestion> suggestion = std::nullopt);
-  static ClaimResult claim(std::string what, ClaimKind kind, derivation::SourcePosition position,
-                           const trig::IdentityVerdict& verdict, const std::string& note = {});
   static void set_suggestion(ClaimResult& claim, Suggestion suggestion);
   /// `cause` is the index of the failing claim in the step's claims.
   static void set_consequence(ClaimResult& claim, std::size_t cause);
@@ -42,7 +35,7 @@ class ResultMaker {
   static void combine(ClaimResult& claim, const ClaimResult& other);
 
   static StepResult step(const std::string& id, const std::string& equation,
-                         const std::string& target, const std::string& result,
+                         const std::string& target, const GiNaC::ex& result,
                          derivation::SourcePosition position, std::vector<ClaimResult> claims);
 
   static CheckedDerivation derivation(
@@ -73,7 +66,7 @@ class ResultMaker {
                                 std::size_t files_not_checked);
 
   static Comparison comparison(std::string entry, std::string matrix,
-                               std::vector<std::pair<std::string, std::string>> values,
+                               std::vector<std::pair<std::string, GiNaC::ex>> values,
                                ClaimResult claim, std::shared_ptr<const expr::SymbolTable> symbols);
 };
 
@@ -82,6 +75,14 @@ class ResultMaker {
   Finding f;
   f.kind = kind;
   f.points = std::move(points);
+  return f;
+}
+
+/// An identity `claimed` = `given` decided by the decider, in its words.
+[[nodiscard]] inline Finding identity_finding(const GiNaC::ex& claimed, const GiNaC::ex& given) {
+  Finding f = finding(FindingKind::identity);
+  f.claimed = claimed;
+  f.given = given;
   return f;
 }
 
