@@ -126,7 +126,19 @@ TEST(MustFailCorpus, EachMutationIsASmallEdit) {
         mutant_lines.erase(it);
       }
     }
-    EXPECT_LE(removed + mutant_lines.size(), 60u) << m.name;
+    const std::size_t added = mutant_lines.size();
+    if (!m.replace.empty()) {
+      // A one-line mutation: one line changed, or one deleted.
+      EXPECT_EQ(removed, 1u) << m.name;
+      EXPECT_LE(added, 1u) << m.name;
+    } else if (!m.insert_before.empty()) {
+      EXPECT_EQ(removed, 0u) << m.name;  // lines added, none changed
+    } else if (!m.delete_claim.empty() || m.delete_step) {
+      EXPECT_EQ(added, 0u) << m.name;  // one whole table gone, nothing else
+      EXPECT_LE(removed, 60u) << m.name;
+    } else {
+      EXPECT_LE(removed + added, 60u) << m.name;  // a step's table for another's
+    }
   }
 }
 
