@@ -18,34 +18,12 @@
 #include "report/sarif_writer.hpp"
 #include "report/text_writer.hpp"
 #include "report/verification_report.hpp"
+#include "support/writer_output.hpp"
 
 namespace dc::test {
 namespace {
 
 using report::VerificationReport;
-
-template <typename Writer>
-std::string written(Writer write, const VerificationReport& r) {
-  std::ostringstream out;
-  write(out, r);
-  return out.str();
-}
-
-std::string json_of(const VerificationReport& r) {
-  return written([](std::ostream& o, const VerificationReport& v) { report::write_json(o, v); }, r);
-}
-std::string junit_of(const VerificationReport& r) {
-  return written([](std::ostream& o, const VerificationReport& v) { report::write_junit(o, v); },
-                 r);
-}
-std::string sarif_of(const VerificationReport& r) {
-  return written([](std::ostream& o, const VerificationReport& v) { report::write_sarif(o, v); },
-                 r);
-}
-std::string github_of(const VerificationReport& r) {
-  return written([](std::ostream& o, const VerificationReport& v) { report::write_github(o, v); },
-                 r);
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;

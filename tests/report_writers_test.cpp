@@ -26,6 +26,7 @@
 #include "report/verification_report.hpp"
 #include "report/xml_text.hpp"
 #include "support/test_support.hpp"
+#include "support/writer_output.hpp"
 
 namespace dc::test {
 namespace {
@@ -110,28 +111,6 @@ const WrongReport& wrong_report() {
   return *w;
 }
 
-template <typename Writer>
-std::string written(Writer write, const VerificationReport& r) {
-  std::ostringstream out;
-  write(out, r);
-  return out.str();
-}
-
-std::string json_of(const VerificationReport& r) {
-  return written([](std::ostream& o, const VerificationReport& v) { report::write_json(o, v); }, r);
-}
-std::string junit_of(const VerificationReport& r) {
-  return written([](std::ostream& o, const VerificationReport& v) { report::write_junit(o, v); },
-                 r);
-}
-std::string sarif_of(const VerificationReport& r) {
-  return written([](std::ostream& o, const VerificationReport& v) { report::write_sarif(o, v); },
-                 r);
-}
-std::string github_of(const VerificationReport& r) {
-  return written([](std::ostream& o, const VerificationReport& v) { report::write_github(o, v); },
-                 r);
-}
 std::string text_of(const VerificationReport& r, bool all_claims = false) {
   std::ostringstream out;
   report::write_text(out, r, report::TextOptions{all_claims});
