@@ -107,7 +107,8 @@ TEST_F(TrigDecide, OutsideTheFragmentIsUnprovedWithAReason) {
   EXPECT_EQ(v.reason(),
             "the angle x^2 is not a rational-linear combination of angle symbols and pi");
   EXPECT_EQ(verdict("cos(pi/7)", "cos(pi/7)"), Verdict::unproved);
-  EXPECT_EQ(verdict("sqrt(sin(x))", "sqrt(sin(x))"), Verdict::unproved);
+  // A root of a root (a root of sin(x) alone is in the fragment).
+  EXPECT_EQ(verdict("sqrt(2 + sqrt(sin(x)))", "sqrt(2 + sqrt(sin(x)))"), Verdict::unproved);
   EXPECT_EQ(verdict("sin(3)", "sin(3)"), Verdict::unproved);
   // GiNaC itself evaluates cos(pi/5) to (1 + sqrt 5)/4, so that one is decided.
   EXPECT_EQ(verdict("cos(pi/5)", "(1 + sqrt(5))/4"), Verdict::proved);

@@ -192,7 +192,9 @@ TEST_F(TrigModularCheck, UnsupportedInputIsNotEvaluable) {
   expect_not_evaluable(cos(GiNaC::Pi / 7), "is not a multiple of pi/12");
   expect_not_evaluable(sin(GiNaC::Pi / 5), "constant angle 1/5*Pi is not a multiple of pi/12");
   expect_not_evaluable(cos(x + GiNaC::Pi / 5), "1/5*Pi");
-  expect_not_evaluable(GiNaC::sqrt(x), "square root of a non-constant");
+  ex roots = 0;
+  for (int k = 1; k <= 7; ++k) roots += GiNaC::sqrt(x + k);
+  expect_not_evaluable(roots, "more than 6 distinct square roots of non-constants");
   expect_not_evaluable(GiNaC::pow(ex(-2), ex(numeric(1, 2))), "negative");
   expect_not_evaluable(GiNaC::pow(ex(2), ex(numeric(1, 3))), "half-integer");
   expect_not_evaluable(GiNaC::pow(x, y), "symbolic exponent");
@@ -281,10 +283,10 @@ TEST_F(TrigModularCheck, DeepNestingIsZero) {
 TEST_F(TrigModularCheck, ReasonForAHugeDagIsShort) {
   ex e = sin(x);
   for (int i = 0; i < 200; ++i) e = e * e + y;  // 2^200 leaves as a tree
-  const ModularCheck result = modular_check(GiNaC::sqrt(e), 0, 1);
+  const ModularCheck result = modular_check(sin(e), 0, 1);
   EXPECT_EQ(result.outcome, Outcome::not_evaluable);
   EXPECT_LT(result.detail.size(), 400u);
-  EXPECT_NE(result.detail.find("square root of a non-constant"), std::string::npos);
+  EXPECT_NE(result.detail.find("rational-linear"), std::string::npos);
   EXPECT_EQ(modular_check(e, e + 0 * y, 1).outcome, Outcome::zero_at_all_points);
 }
 

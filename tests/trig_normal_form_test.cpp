@@ -100,9 +100,11 @@ TEST_F(TrigNormalForm, EdgesOfTheFragmentAreNamed) {
   EXPECT_EQ(outside("cos(x + pi/7)"),
             "the constant part of the angle pi/7 + x is not a multiple of pi/12 (15 degrees), "
             "where exact values are known");
-  EXPECT_EQ(outside("sqrt(x)"),
-            "the power sqrt(x) is outside the fragment (only integer powers, and square roots of "
-            "rational numbers)");
+  EXPECT_EQ(outside("x^(1/3)"),
+            "the power x^(1/3) is outside the fragment (only integer powers and square roots)");
+  EXPECT_EQ(outside("sqrt(1 + sqrt(x))"),
+            "the radicand 1 + sqrt(x) holds a square root itself; nested square roots are outside "
+            "the fragment");
   EXPECT_EQ(outside("2^x"), "the exponent of 2^x is not a rational number");
   EXPECT_EQ(outside("sin(x + 1/2)"),
             "the angle 1/2 + x has a constant part 1/2 in radians, not a multiple of pi (write "

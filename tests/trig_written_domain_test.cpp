@@ -148,9 +148,13 @@ TEST_F(WrittenDomain, ASquareOfARootIsEvaluatedAsItsRadicandByTheModularCheck) {
   const expr::Parsed right = expr::parse_written("1 + sin(x)^2", symbols_);
   EXPECT_EQ(modular_check(left.syntax, right.syntax, 3).outcome,
             ModularCheck::Outcome::zero_at_all_points);
+  // An odd power is a root of its own (README, "Square roots").
   const expr::Parsed odd = expr::parse_written("sqrt(1 + sin(x)^2)^3", symbols_);
-  EXPECT_EQ(modular_check(odd.syntax, right.syntax, 3).outcome,
-            ModularCheck::Outcome::not_evaluable);
+  const expr::Parsed times_root =
+      expr::parse_written("(1 + sin(x)^2)*sqrt(1 + sin(x)^2)", symbols_);
+  EXPECT_EQ(modular_check(odd.syntax, times_root.syntax, 3).outcome,
+            ModularCheck::Outcome::zero_at_all_points);
+  EXPECT_EQ(modular_check(odd.syntax, right.syntax, 3).outcome, ModularCheck::Outcome::nonzero);
 }
 
 // Writing out a normal form of more than 2,000 terms for a message took

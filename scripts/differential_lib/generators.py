@@ -182,12 +182,48 @@ def square_root_power(rng, names):
     return lhs, rhs
 
 
+def odd_square_root(rng, names):
+    """Identities with square roots of non-constants (odd powers, new
+    variables s with s^2 = P in the normal form): true ones, one small change
+    of a true one, and ones that hold only where a sign is fixed or only for
+    dependent radicands."""
+    A, B = f"({angle(rng, names)})", f"({angle(rng, names)})"
+    r = rng.choice([f"1 + sin{A}^2", f"2 + cos{A}", f"3 - sin{A}*cos{B}", f"sin{A}", f"cos{A} - 1/2"])
+    q = rng.choice([f"2 + cos{B}", f"1 + sin{B}^2"])
+    c = rng.randint(2, 5)
+    true_ones = [
+        (f"sqrt({c * c}*({r}))", f"{c}*sqrt({r})"),
+        (f"sqrt({c}*({r}))", f"sqrt({c})*sqrt({r})"),
+        (f"sqrt({r})^3", f"({r})*sqrt({r})"),
+        (f"1/sqrt({r})", f"sqrt({r})/({r})"),
+        (f"(sqrt({r}) + 1)^2", f"{r} + 2*sqrt({r}) + 1"),
+        (f"sqrt({r})*sqrt({q})*sqrt({r})", f"({r})*sqrt({q})"),
+        (f"(sqrt({r}) - sqrt({q}))*(sqrt({r}) + sqrt({q}))", f"{r} - ({q})"),
+        (f"sqrt(({q})^2)", f"{q}"),
+    ]
+    roll = rng.random()
+    if roll < 0.55:
+        return rng.choice(true_ones)
+    if roll < 0.85:
+        lhs, rhs = rng.choice(true_ones)
+        if rng.random() < 0.5:
+            return perturb(rng, lhs, names), rhs
+        return lhs, perturb(rng, rhs, names)
+    return rng.choice([
+        (f"sqrt(cos{A}^2)", f"cos{A}"),
+        (f"sqrt(1 - cos{A}^2)", f"sin{A}"),
+        (f"sqrt(sin{A})*sqrt(cos{B})", f"sqrt(sin{A}*cos{B})"),
+        (f"sqrt({r})", f"-sqrt({r})"),
+    ])
+
+
 GENERATORS = [
     ("true", true_identity, 3),
     ("false", false_identity, 3),
     ("cancelled_divisor", cancelled_divisor, 2),
     ("zero_divisor", zero_divisor, 2),
     ("square_root", square_root_power, 2),
+    ("odd_square_root", odd_square_root, 2),
 ]
 
 

@@ -7,6 +7,7 @@ add_library(dc_trig STATIC
   angles.cpp
   exact_constants.cpp
   normal_form.cpp
+  square_roots.cpp
   counterexample.cpp
   structural_hash.cpp
   written_domain.cpp

@@ -159,6 +159,15 @@ void AngleBasis::visit(const ex& e) {
     insert_free(e);
     return;
   }
+  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) && !is_a<GiNaC::numeric>(e.op(0))) {
+    const auto& k = ex_to<GiNaC::numeric>(e.op(1));
+    const bool half_integer = k.is_rational() && k.denom() == 2;
+    const auto known = [&](const ex& r) { return r.is_equal(e.op(0)); };
+    if (half_integer && std::none_of(radicands_.begin(), radicands_.end(), known)) {
+      radicands_.push_back(e.op(0));
+      roots_.emplace_back("sqrt(" + show(e.op(0)) + ")");
+    }
+  }
   for (std::size_t i = 0; i < e.nops(); ++i) visit(e.op(i));
 }
 
@@ -176,6 +185,12 @@ std::size_t AngleBasis::free_slot(const ex& variable) const {
   throw InternalError("variable " + show(variable) + " was not scanned");
 }
 
+std::size_t AngleBasis::radicand_index(const ex& base) const {
+  for (std::size_t k = 0; k < radicands_.size(); ++k)
+    if (radicands_[k].is_equal(base)) return k;
+  throw InternalError("radicand " + show(base) + " was not scanned");
+}
+
 ex AngleBasis::to_ex(const TrigPoly& p) const {
   const PolyRing ring = p.ring();
   GiNaC::exvector terms;
@@ -190,7 +205,9 @@ ex AngleBasis::to_ex(const TrigPoly& p) const {
     }
     for (std::size_t j = 0; j < ring.free_variables; ++j) {
       const std::uint32_t e = m[ring.angles + j];
-      if (e > 0) factors.push_back(GiNaC::pow(free_[j], e));
+      if (e == 0) continue;
+      const ex& variable = j < free_.size() ? free_[j] : ex(roots_[j - free_.size()]);
+      factors.push_back(GiNaC::pow(variable, e));
     }
     terms.push_back(GiNaC::mul(factors));
   }

@@ -40,10 +40,21 @@ class AngleBasis {
   /// subexpressions once). Throws OutsideFragment for a non-linear angle.
   void scan(const GiNaC::ex& e);
 
-  [[nodiscard]] PolyRing ring() const { return {angles_.size(), free_.size()}; }
+  /// The free slots are the bare variables, then one per radicand.
+  [[nodiscard]] PolyRing ring() const { return {angles_.size(), free_.size() + radicands_.size()}; }
   [[nodiscard]] const std::vector<Angle>& angles() const { return angles_; }
   /// Bare symbols (by name), then pi if it appears bare.
   [[nodiscard]] const std::vector<GiNaC::ex>& free_variables() const { return free_; }
+  /// The bases b of sqrt(b) and b^(k/2) (k odd) that are not constants, in
+  /// the order met; each has a free slot, after the bare variables, for a
+  /// variable s with s^2 = b (README, "What the kernel decides").
+  [[nodiscard]] const std::vector<GiNaC::ex>& radicands() const { return radicands_; }
+  /// The free slot of radicand k (an index into radicands()).
+  [[nodiscard]] std::size_t radicand_slot(std::size_t k) const { return free_.size() + k; }
+  /// The index into radicands() of a scanned base; precondition: scanned.
+  [[nodiscard]] std::size_t radicand_index(const GiNaC::ex& base) const;
+  /// The placeholder symbol that to_ex() writes for radicand k's root.
+  [[nodiscard]] const GiNaC::symbol& root_symbol(std::size_t k) const { return roots_[k]; }
 
   /// Slot of an angle symbol; precondition: scanned.
   [[nodiscard]] std::size_t angle_slot(const GiNaC::symbol& s) const;
@@ -60,6 +71,8 @@ class AngleBasis {
 
   std::vector<Angle> angles_;
   std::vector<GiNaC::ex> free_;
+  std::vector<GiNaC::ex> radicands_;
+  std::vector<GiNaC::symbol> roots_;
   /// Nodes seen, by address; holding each node keeps its address from being
   /// reused by a temporary (GiNaC makes some operands on the fly).
   std::unordered_map<const GiNaC::basic*, GiNaC::ex> visited_;

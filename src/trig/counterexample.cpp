@@ -40,7 +40,13 @@ struct Value {
   bool circle = false;  ///< false: `degrees` exactly; true: x = 2 m atan(t)
   cln::cl_RA degrees = 0;
   cln::cl_RA t = 0;
+  bool plain = false;  ///< a bare symbol's value, the number `degrees` itself
 };
+
+// Values of a symbol that is only bare (never in an angle), tried after the
+// others: a radicand such as x^2 + 1 is exact at rational x only.
+const std::vector<std::pair<long, long>> plain_values{{1, 2}, {2, 1},  {3, 1},  {1, 3},
+                                                      {1, 1}, {-1, 2}, {-2, 1}, {0, 1}};
 
 struct SymbolInfo {
   explicit SymbolInfo(GiNaC::symbol s) : symbol(std::move(s)) {}
@@ -50,6 +56,7 @@ struct SymbolInfo {
   bool bare = false;
   std::vector<Value> nice;    ///< multiples of 15 m degrees
   std::vector<Value> circle;  ///< rational points of the unit circle
+  std::vector<Value> plain;   ///< rational values of a bare-only symbol
 };
 
 class ScopedDigits {
@@ -64,6 +71,7 @@ class ScopedDigits {
 };
 
 ex value_in_radians(const SymbolInfo& s, const Value& v) {
+  if (v.plain) return numeric(cln::cl_N(v.degrees));
   if (!v.circle) return numeric(cln::cl_N(v.degrees)) * GiNaC::Pi / 180;
   return 2 * numeric(cln::cl_N(s.divisor)) * GiNaC::atan(ex(numeric(cln::cl_N(v.t))));
 }
@@ -94,7 +102,8 @@ std::vector<Value> domain_multiples(const cln::cl_I& m, const std::pair<numeric,
   return values;
 }
 
-std::vector<SymbolInfo> symbols_of(const AngleBasis& basis, const DegreeDomain& domain) {
+std::vector<SymbolInfo> symbols_of(const AngleBasis& basis, const DegreeDomain& domain,
+                                   bool inside_domain) {
   std::map<std::string, SymbolInfo> by_name;
   for (const auto& a : basis.angles()) {
     SymbolInfo& s = by_name.try_emplace(a.symbol.get_name(), SymbolInfo{a.symbol}).first->second;
@@ -110,7 +119,14 @@ std::vector<SymbolInfo> symbols_of(const AngleBasis& basis, const DegreeDomain& 
   for (auto& [name, s] : by_name) {
     auto d = domain.find(name);
     if (d != domain.end()) s.nice = domain_multiples(s.divisor, d->second);
-    for (long k : free_multiples) s.nice.push_back({false, cln::cl_RA(15 * k) * s.divisor, 0});
+    const bool confined = inside_domain && d != domain.end();
+    if (!confined) {
+      for (long k : free_multiples) s.nice.push_back({false, cln::cl_RA(15 * k) * s.divisor, 0});
+    }
+    if (s.bare && !s.angle && d == domain.end()) {
+      for (const auto& [p, q] : plain_values)
+        s.plain.push_back({false, cln::cl_RA(p) / q, 0, true});
+    }
     for (const auto& [p, q] : circle_points) {
       Value v{true, 0, cln::cl_RA(p) / q};
       if (d != domain.end()) {
@@ -122,7 +138,7 @@ std::vector<SymbolInfo> symbols_of(const AngleBasis& basis, const DegreeDomain& 
       }
       s.circle.push_back(v);
     }
-    if (s.circle.empty()) s.circle.push_back({true, 0, cln::cl_RA(1) / 2});
+    if (s.circle.empty() && !confined) s.circle.push_back({true, 0, cln::cl_RA(1) / 2});
     result.push_back(std::move(s));
   }
   return result;
@@ -166,9 +182,13 @@ enum class Sign { negative, zero, positive, unknown };
 
 // Exact value of p at the point, as a polynomial in pi (bare symbols are
 // rational multiples of pi there), by power of pi.
+// The exact nonnegative roots at the point, by free slot (nullopt for a
+// slot that is not a root).
+using RootValues = std::vector<std::optional<Surd>>;
+
 std::map<std::uint64_t, Surd> value_at(const AngleBasis& basis, const TrigPoly& p,
                                        const std::vector<SymbolInfo>& symbols,
-                                       const std::vector<Value>& point) {
+                                       const std::vector<Value>& point, const RootValues& roots) {
   const PolyRing ring = basis.ring();
   std::vector<std::pair<Surd, Surd>> angle_values;
   for (const auto& a : basis.angles()) {
@@ -186,16 +206,24 @@ std::map<std::uint64_t, Surd> value_at(const AngleBasis& basis, const TrigPoly& 
       }
     }
   }
-  // Bare symbol values as multiples of pi.
-  std::vector<std::optional<cln::cl_RA>> free_multiple;  // nullopt: pi itself
+  // Bare symbol values: a rational times pi (a plain value: times 1).
+  std::vector<std::pair<Surd, std::uint32_t>> free_value;
   for (const ex& v : basis.free_variables()) {
     if (!GiNaC::is_a<GiNaC::symbol>(v)) {
-      free_multiple.emplace_back(std::nullopt);
+      free_value.emplace_back(Surd(1), 1);
       continue;
     }
     for (std::size_t i = 0; i < symbols.size(); ++i) {
-      if (v.is_equal(symbols[i].symbol)) free_multiple.emplace_back(point[i].degrees / 180);
+      if (!v.is_equal(symbols[i].symbol)) continue;
+      if (point[i].plain) {
+        free_value.emplace_back(Surd(point[i].degrees), 0);
+      } else {
+        free_value.emplace_back(Surd(point[i].degrees / 180), 1);
+      }
     }
+  }
+  for (std::size_t j = free_value.size(); j < ring.free_variables; ++j) {
+    free_value.emplace_back(j < roots.size() && roots[j] ? *roots[j] : Surd(0), 0);
   }
   std::map<std::uint64_t, Surd> by_pi_power;
   for (const auto& [m, c] : p.terms()) {
@@ -207,8 +235,9 @@ std::map<std::uint64_t, Surd> value_at(const AngleBasis& basis, const TrigPoly& 
     std::uint64_t pi_power = 0;
     for (std::size_t j = 0; j < ring.free_variables; ++j) {
       const std::uint32_t e = m[ring.angles + j];
-      pi_power += e;
-      if (free_multiple[j]) value = value * surd_power(Surd(*free_multiple[j]), e);
+      if (e == 0) continue;
+      pi_power += std::uint64_t{e} * free_value[j].second;
+      value = value * surd_power(free_value[j].first, e);
     }
     by_pi_power[pi_power] += value;
   }
@@ -219,16 +248,16 @@ std::map<std::uint64_t, Surd> value_at(const AngleBasis& basis, const TrigPoly& 
 }
 
 bool nonzero_at(const AngleBasis& basis, const TrigPoly& p, const std::vector<SymbolInfo>& symbols,
-                const std::vector<Value>& point) {
-  return !value_at(basis, p, symbols, point).empty();
+                const std::vector<Value>& point, const RootValues& roots) {
+  return !value_at(basis, p, symbols, point, roots).empty();
 }
 
 // The sign of p at the point: exact zero, else the sign of the exact value
 // (a number of Q(sqrt 2, sqrt 3, ...), nonzero) read at 60 digits, which
 // cannot be wrong for a value this far from 0; unknown with powers of pi.
 Sign sign_at(const AngleBasis& basis, const TrigPoly& p, const std::vector<SymbolInfo>& symbols,
-             const std::vector<Value>& point) {
-  const auto values = value_at(basis, p, symbols, point);
+             const std::vector<Value>& point, const RootValues& roots) {
+  const auto values = value_at(basis, p, symbols, point, roots);
   if (values.empty()) return Sign::zero;
   if (values.size() != 1 || values.begin()->first != 0) return Sign::unknown;
   const ScopedDigits digits(working_digits);
@@ -239,27 +268,50 @@ Sign sign_at(const AngleBasis& basis, const TrigPoly& p, const std::vector<Symbo
   return n.is_positive() ? Sign::positive : Sign::negative;
 }
 
+// The nonnegative root of each adjoined square at the point, when it is a
+// rational's root (exact in Q(sqrt 2, sqrt 3, ...)); nullopt otherwise.
+std::optional<RootValues> roots_at(const AngleBasis& basis, const PointConditions& conditions,
+                                   const std::vector<SymbolInfo>& symbols,
+                                   const std::vector<Value>& point, Budget& budget) {
+  RootValues roots(basis.ring().free_variables);
+  for (const auto& [slot, square] : conditions.roots) {
+    budget.charge(square->size() + 1, "the counterexample search");
+    const auto value = value_at(basis, *square, symbols, point, {});
+    if (value.empty()) {
+      roots[slot] = Surd(0);
+      continue;
+    }
+    if (value.size() != 1 || value.begin()->first != 0) return std::nullopt;
+    const Surd& v = value.begin()->second;
+    if (!v.is_rational() || cln::minusp(v.rational_part())) return std::nullopt;
+    roots[slot] = Surd::square_root(v.rational_part());
+  }
+  return roots;
+}
+
 bool satisfies(const AngleBasis& basis, const PointConditions& conditions,
                const std::vector<SymbolInfo>& symbols, const std::vector<Value>& point,
                Budget& budget) {
+  const std::optional<RootValues> roots = roots_at(basis, conditions, symbols, point, budget);
+  if (!roots) return false;
   for (const TrigPoly* p : conditions.nonzero) {
     budget.charge(p->size() + 1, "the counterexample search");
-    if (!nonzero_at(basis, *p, symbols, point)) return false;
+    if (!nonzero_at(basis, *p, symbols, point, *roots)) return false;
   }
   for (const TrigPoly* p : conditions.nonnegative) {
     budget.charge(p->size() + 1, "the counterexample search");
-    const Sign sign = sign_at(basis, *p, symbols, point);
+    const Sign sign = sign_at(basis, *p, symbols, point, *roots);
     if (sign != Sign::zero && sign != Sign::positive) return false;
   }
   for (const TrigPoly* p : conditions.positive) {
     budget.charge(p->size() + 1, "the counterexample search");
-    if (sign_at(basis, *p, symbols, point) != Sign::positive) return false;
+    if (sign_at(basis, *p, symbols, point, *roots) != Sign::positive) return false;
   }
   return true;
 }
 
 std::string degrees_text(const SymbolInfo& s, const Value& v, bool* exact) {
-  if (!v.circle) {
+  if (!v.circle && !v.plain) {
     *exact = true;
     std::ostringstream out;
     const cln::cl_RA d = v.degrees;
@@ -287,6 +339,17 @@ std::string degrees_text(const SymbolInfo& s, const Value& v, bool* exact) {
   return (negative ? "-" : "") + text;
 }
 
+// The exact value of a symbol that is not a whole number of degrees.
+std::string exact_text(const SymbolInfo& s, const Value& v) {
+  std::ostringstream value;
+  if (v.plain) {
+    value << v.degrees;
+  } else {
+    value << 2 * s.divisor << "*atan(" << v.t << ")";
+  }
+  return value.str();
+}
+
 // Both sides at the point, with enough digits that the difference shows:
 // 50 significant digits, more when the sides agree further than that.
 std::optional<Counterexample> describe(const std::vector<SymbolInfo>& symbols,
@@ -300,11 +363,7 @@ std::optional<Counterexample> describe(const std::vector<SymbolInfo>& symbols,
     AngleValue a;
     a.name = symbols[i].symbol.get_name();
     a.degrees = degrees_text(symbols[i], point[i], &a.exact_degrees);
-    if (!a.exact_degrees) {
-      std::ostringstream value;
-      value << 2 * symbols[i].divisor << "*atan(" << point[i].t << ")";
-      a.exact_value = value.str();
-    }
+    if (!a.exact_degrees) a.exact_value = exact_text(symbols[i], point[i]);
     c.angles.push_back(a);
   }
   for (long digits = working_digits; digits <= max_working_digits; digits *= 4) {
@@ -346,6 +405,18 @@ std::optional<std::vector<Value>> search(const AngleBasis& basis,
   }
   for (std::size_t a = 0; a < combinations(mixed); ++a) {
     const auto point = combination(mixed, a);
+    if (satisfies(basis, conditions, symbols, point, budget)) return point;
+  }
+  // Phase 3: rational values of bare-only symbols (x^2 + 1 under a root).
+  std::vector<const std::vector<Value>*> plain;
+  bool any_plain = false;
+  for (std::size_t i = 0; i < symbols.size(); ++i) {
+    any_plain = any_plain || !symbols[i].plain.empty();
+    plain.push_back(symbols[i].plain.empty() ? mixed[i] : &symbols[i].plain);
+  }
+  if (!any_plain) return std::nullopt;
+  for (std::size_t a = 0; a < combinations(plain); ++a) {
+    const auto point = combination(plain, a);
     if (satisfies(basis, conditions, symbols, point, budget)) return point;
   }
   return std::nullopt;
@@ -394,7 +465,7 @@ std::optional<Counterexample> find_exact_counterexample(const AngleBasis& basis,
                                                         const ex& lhs, const ex& rhs,
                                                         const DegreeDomain& domain,
                                                         Budget& budget) {
-  const std::vector<SymbolInfo> symbols = symbols_of(basis, domain);
+  const std::vector<SymbolInfo> symbols = symbols_of(basis, domain, conditions.inside_domain);
   const auto point = search(basis, symbols, conditions, budget);
   if (!point) return std::nullopt;
   return describe(symbols, *point, lhs, rhs, true);
@@ -404,7 +475,7 @@ std::optional<std::vector<AngleValue>> find_defined_point(const AngleBasis& basi
                                                           const PointConditions& conditions,
                                                           const DegreeDomain& domain,
                                                           Budget& budget) {
-  const std::vector<SymbolInfo> symbols = symbols_of(basis, domain);
+  const std::vector<SymbolInfo> symbols = symbols_of(basis, domain, conditions.inside_domain);
   const auto point = search(basis, symbols, conditions, budget);
   if (!point) return std::nullopt;
   std::vector<AngleValue> angles;
@@ -412,6 +483,7 @@ std::optional<std::vector<AngleValue>> find_defined_point(const AngleBasis& basi
     AngleValue a;
     a.name = symbols[i].symbol.get_name();
     a.degrees = degrees_text(symbols[i], (*point)[i], &a.exact_degrees);
+    if (!a.exact_degrees) a.exact_value = exact_text(symbols[i], (*point)[i]);
     angles.push_back(a);
   }
   return angles;

@@ -28,6 +28,12 @@ struct PointConditions {
   std::vector<const TrigPoly*> nonzero;
   std::vector<const TrigPoly*> nonnegative;
   std::vector<const TrigPoly*> positive;
+  /// Adjoined square roots: the free slot of s and the polynomial s^2
+  /// equals. At a point s is the nonnegative root, exactly; a point where
+  /// that root is not in Q(sqrt 2, sqrt 3, ...) is not used.
+  std::vector<std::pair<std::size_t, const TrigPoly*>> roots{};
+  /// Only points inside the domain: the normal form read a sign there.
+  bool inside_domain = false;
 };
 
 /// A point satisfying `conditions` (the difference among `nonzero`),

@@ -122,12 +122,17 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
   // which has the radicand's sign).
   std::vector<TrigPoly> divisor_polys, radicand_polys;
   std::string normal_form_failure;
+  // What the square roots of non-constants became (square_roots.cpp).
+  std::vector<detail::RootRelation> roots;
+  std::vector<std::string> root_notes;
+  // Each Q >= 0 on the domain that gave a square radicand Q^2 the root Q.
+  std::vector<GiNaC::ex> nonnegative;
   try {
     basis.scan(lhs);
     basis.scan(rhs);
     for (const auto& c : domain.divisors) basis.scan(c.value);
     for (const auto& c : domain.radicands) basis.scan(c.value);
-    detail::Converter converter(basis, budget);
+    detail::Converter converter(basis, budget, &options_.domain_degrees);
     // A side that divides by what is identically zero is defined nowhere,
     // whatever GiNaC made of the quotient.
     for (const auto& c : domain.divisors) {
@@ -149,8 +154,16 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
     }
     left = converter.convert(lhs);
     right = converter.convert(rhs);
+    roots = converter.roots();
+    root_notes = converter.root_notes();
+    nonnegative = sorted(converter.nonnegative_on_domain());
     v.side_conditions_ = side_conditions(domain, converter.side_conditions());
-    for (const auto& c : domain.radicands) v.radicand_conditions_.push_back(c.value);
+    for (const auto& c : domain.radicands) {
+      const auto same = [&](const ex& known) { return known.is_equal(c.value); };
+      if (std::none_of(v.radicand_conditions_.begin(), v.radicand_conditions_.end(), same)) {
+        v.radicand_conditions_.push_back(c.value);
+      }
+    }
     v.radicand_conditions_ = sorted(std::move(v.radicand_conditions_));
     // lhs = rhs  <=>  N_l D_r - N_r D_l = 0, the ring being an integral domain.
     TrigPoly d = multiply(left->numerator, right->denominator, budget);
@@ -162,7 +175,7 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
     const auto shown_form = [&](const TrigPoly& p) -> std::optional<ex> {
       if (p.size() > max_shown_terms) return std::nullopt;
       budget.charge(p.size() + 1, "writing out a normal form");
-      return basis.to_ex(p);
+      return converter.shown(p);
     };
     const auto shown_fraction = [&](const detail::Fraction& f) -> std::optional<NormalForm> {
       auto top = shown_form(f.numerator);
@@ -196,6 +209,11 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
     return v;
   }
   const bool modular_zero = modular.outcome == ModularCheck::Outcome::zero_at_all_points;
+  // With square roots of non-constants the modular check passes a point when
+  // some choice of roots makes the sides agree, so it cannot refute what the
+  // normal form proves in the extension, but "zero" there is weaker than
+  // "identical" (README, "The second check").
+  const bool modular_chooses_roots = modular.root_classes > 0;
   const bool modular_nonzero = modular.outcome == ModularCheck::Outcome::nonzero;
 
   std::vector<ex> divisor_values, radicand_values;
@@ -235,6 +253,8 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
   }
 
   detail::PointConditions defined;
+  for (const auto& r : roots) defined.roots.emplace_back(r.slot, &r.square);
+  defined.inside_domain = !nonnegative.empty();
   for (const TrigPoly& p : divisor_polys) defined.nonzero.push_back(&p);
   defined.nonzero.push_back(&left->denominator);
   defined.nonzero.push_back(&right->denominator);
@@ -279,10 +299,15 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
     }
     v.verdict_ = Verdict::proved;
     v.reason_ = "exact normal forms agree, and " + modular_summary(modular) + " agrees";
+    if (!roots.empty()) v.reason_ += " (each square root adjoined as s with s^2 = its radicand)";
+    if (!nonnegative.empty()) {
+      v.reason_ += "; on the declared domain, where " + listed(nonnegative) +
+                   " >= 0 (each the root of a square radicand)";
+    }
     return v;
   }
 
-  if (modular_zero) {
+  if (modular_zero && !modular_chooses_roots) {
     throw InternalError("the normal form refutes the identity but " + modular_summary(modular) +
                         " found no difference");
   }
@@ -291,7 +316,9 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
   try {
     v.counterexample_ = detail::find_exact_counterexample(basis, defined, lhs, rhs,
                                                           options_.domain_degrees, budget);
-    if (!v.counterexample_) {
+    // With roots the forms differing is not a proof that the sides do
+    // (dependent radicands), so only an exact point refutes.
+    if (!v.counterexample_ && roots.empty() && nonnegative.empty()) {
       v.counterexample_ = detail::find_numeric_counterexample(
           lhs, rhs, options_.domain_degrees, divisor_values, radicand_values, budget);
     }
@@ -312,11 +339,21 @@ IdentityVerdict IdentityDecider::decide(const expr::Parsed& lhs_written,
       v.reason_ +=
           " (each side is real only where its radicands " + listed(radicand_values) + " are >= 0)";
     }
+    if (!roots.empty()) {
+      v.reason_ +=
+          "; the forms differ modulo s^2 = P for each square root s = sqrt(P), which decides "
+          "the identity only while the radicands are independent modulo squares, and that is "
+          "not established";
+    }
+    for (const std::string& note : root_notes) v.reason_ += "; " + note;
     if (!normal_form_failure.empty()) v.reason_ += ": " + normal_form_failure;
     return v;
   }
   v.verdict_ = Verdict::refuted;
   v.reason_ = "the exact normal forms differ";
+  if (!roots.empty()) {
+    v.reason_ += " and, with each square root the nonnegative root, so do the sides at the point";
+  }
   if (modular_nonzero) v.reason_ += ", and " + modular_summary(modular) + " agrees";
   return v;
 }

@@ -210,7 +210,10 @@ ModularCheck modular_check(const expr::SyntaxTree& lhs, const expr::SyntaxTree& 
   }
   std::vector<cln::cl_MI> ts;
 
-  const std::int64_t max_attempts = 8 * std::int64_t{points} + 16;
+  // A radicand has a root mod p at about half the points.
+  result.root_classes = program.root_classes.size();
+  const std::uint32_t patterns = std::uint32_t{1} << result.root_classes;
+  const std::int64_t max_attempts = (8 * std::int64_t{points} + 16) << result.root_classes;
   std::int64_t attempts = 0;
   PointValues point;
   point.bare.resize(program.symbols.size());
@@ -231,11 +234,21 @@ ModularCheck modular_check(const expr::SyntaxTree& lhs, const expr::SyntaxTree& 
     for (std::size_t k = 0; k < angle_symbols.size(); ++k) {
       point.base[angle_symbols[k]] = mod::as_gaussian(unit_points[k]);
     }
-    const std::optional<std::vector<cln::cl_MI>> values = evaluator.run(point);
-    if (!values) continue;  // a denominator vanished here: try another point
+    // Every choice of the roots' signs; the point counts only where each is
+    // defined, and passes when one of them makes the sides agree.
+    bool defined = true;
+    bool some_zero = false;
+    for (std::uint32_t signs = 0; signs < patterns && defined; ++signs) {
+      if (signs > 0 && budget != nullptr) {
+        budget->charge(program.written_nodes + 1, "the modular check");
+      }
+      const std::optional<std::vector<cln::cl_MI>> values = evaluator.run(point, signs);
+      defined = values.has_value();
+      if (defined && cln::zerop((*values)[lhs_node] - (*values)[rhs_node])) some_zero = true;
+    }
+    if (!defined) continue;  // a denominator vanished here, or a radicand has no root
     ++result.points;
-    const cln::cl_MI difference = (*values)[lhs_node] - (*values)[rhs_node];
-    if (!cln::zerop(difference)) {
+    if (!some_zero) {
       // The value and the prime differ from run to run: not in the message.
       result.outcome = ModularCheck::Outcome::nonzero;
       result.detail = "lhs - rhs is nonzero mod p at the " + std::to_string(result.points) +

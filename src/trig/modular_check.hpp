@@ -27,6 +27,9 @@ struct ModularCheck {
   cln::cl_I prime = 0;         ///< p itself: random, the same for a run's checks but for radicands
                                ///< that have no square root mod the run's prime
   std::string detail;          ///< why not evaluable, or the nonzero point
+  /// Distinct radicands of square roots of non-constants; with any, a point
+  /// passes when some choice of their roots (one sign each) gives zero.
+  std::size_t root_classes = 0;
 };
 
 /// Evaluates lhs - rhs at `points` random points modulo the run's random

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <ostream>
 #include <stdexcept>
 #include <streambuf>
@@ -104,11 +105,18 @@ std::size_t Compiler::compile(const expr::SyntaxTree& root) {
       case Kind::reciprocal:
         children.push_back(e.operands.front().get());
         break;
+      case Kind::sqrt:
+        if (!expr::rational_constant(*e.operands.front())) {
+          children.push_back(e.operands.front().get());
+        }
+        break;
       case Kind::power: {
         const SyntaxNode& base = *e.operands[0];
         const std::optional<cln::cl_RA> k = expr::rational_constant(*e.operands[1]);
         if (!k) reject(e, "symbolic exponent");
-        if (cln::denominator(*k) == 1) {
+        if (cln::denominator(*k) == 2 && !expr::rational_constant(base)) {
+          children.push_back(&base);
+        } else if (cln::denominator(*k) == 1) {
           // sqrt(b)^(2n) is b^n where b >= 0, the side's domain.
           const bool even_power_of_root =
               base.kind == Kind::sqrt && cln::evenp(cln::the<cln::cl_I>(*k));
@@ -139,7 +147,21 @@ std::size_t Compiler::compile(const expr::SyntaxTree& root) {
           node.count = exponents.size();
           exponents.emplace_back(-1);
           break;
+        case Kind::sqrt:
+          node = children.empty() ? leaf(e) : root_of(e, *children.front());
+          break;
         case Kind::power:
+          if (!children.empty() &&
+              cln::denominator(*expr::rational_constant(*e.operands[1])) == 2) {
+            // b^(k/2) = sqrt(b)^k: the root (a node of no written position), then the power.
+            const Node base_root = root_of(e, *children.front());
+            nodes.push_back(base_root);
+            node.op = Op::power;
+            node.index = nodes.size() - 1;
+            node.count = exponents.size();
+            exponents.push_back(cln::numerator(*expr::rational_constant(*e.operands[1])));
+            break;
+          }
           if (!children.empty()) {
             cln::cl_I k = cln::the<cln::cl_I>(*expr::rational_constant(*e.operands[1]));
             if (children.front() != e.operands[0].get()) k = cln::exquo(k, 2);
@@ -163,6 +185,23 @@ std::size_t Compiler::compile(const expr::SyntaxTree& root) {
     for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back({*c, false});
   }
   return node_of_.at(root.get());
+}
+
+Node Compiler::root_of(const SyntaxNode& whole, const SyntaxNode& radicand) {
+  Node node;
+  node.op = Op::root;
+  node.index = node_of_.at(&radicand);
+  const auto same = [&](const GiNaC::ex& r) { return r.is_equal(radicand.value); };
+  const auto known = std::find_if(root_classes.begin(), root_classes.end(), same);
+  node.count = static_cast<std::size_t>(known - root_classes.begin());
+  if (known == root_classes.end()) {
+    if (root_classes.size() == max_root_classes) {
+      reject(whole, "more than " + std::to_string(max_root_classes) +
+                        " distinct square roots of non-constants");
+    }
+    root_classes.push_back(radicand.value);
+  }
+  return node;
 }
 
 std::size_t Compiler::add_node(const SyntaxNode* key, Node node) {

@@ -21,7 +21,8 @@ std::optional<mod::Gaussian> Evaluator::exp_i(const Angle& angle, const PointVal
   return result;
 }
 
-std::optional<std::vector<cln::cl_MI>> Evaluator::run(const PointValues& point) const {
+std::optional<std::vector<cln::cl_MI>> Evaluator::run(const PointValues& point,
+                                                      std::uint32_t signs) const {
   std::vector<cln::cl_MI> value(program_.nodes.size());
   std::vector<std::optional<mod::Gaussian>> angle_value(program_.angles.size());
   for (std::size_t n = 0; n < program_.nodes.size(); ++n) {
@@ -35,6 +36,14 @@ std::optional<std::vector<cln::cl_MI>> Evaluator::run(const PointValues& point) 
         if (!radical_images_[node.index]) return std::nullopt;
         value[n] = *radical_images_[node.index];
         break;
+      case Op::root: {
+        // The root a^((p+1)/4), a function of a's value alone, so equal
+        // radicands get equal roots; the sign is the caller's choice.
+        const std::optional<cln::cl_MI> root = field_.square_root(value[node.index]);
+        if (!root) return std::nullopt;
+        value[n] = (signs >> node.count) & 1u ? -*root : *root;
+        break;
+      }
       case Op::symbol:
         value[n] = point.bare[node.index];
         break;

@@ -66,9 +66,9 @@ Fraction Converter::add(const Fraction& a, const Fraction& b) {
     n += b.numerator;
     return {std::move(n), a.denominator};
   }
-  TrigPoly n = trig::multiply(a.numerator, b.denominator, budget_);
-  n += trig::multiply(b.numerator, a.denominator, budget_);
-  return normalize({std::move(n), trig::multiply(a.denominator, b.denominator, budget_)});
+  TrigPoly n = product(a.numerator, b.denominator);
+  n += product(b.numerator, a.denominator);
+  return normalize({std::move(n), product(a.denominator, b.denominator)});
 }
 
 // +1 or -1, as a fraction: a sign, which costs nothing to apply.
@@ -87,14 +87,14 @@ Fraction Converter::multiply(const Fraction& a, const Fraction& b) {
       return *negative ? Fraction{-other->numerator, other->denominator} : *other;
     }
   }
-  TrigPoly numerator = trig::multiply(a.numerator, b.numerator, budget_);
+  TrigPoly numerator = product(a.numerator, b.numerator);
   if (a.denominator.is_one() && b.denominator.is_one()) {
     // Polynomials (nearly every product): the denominator stays 1, and the
     // budget is charged as for the product 1 * 1.
     budget_.charge(product_cost(a.denominator, b.denominator), "a polynomial product");
     return {std::move(numerator), a.denominator};
   }
-  return normalize({std::move(numerator), trig::multiply(a.denominator, b.denominator, budget_)});
+  return normalize({std::move(numerator), product(a.denominator, b.denominator)});
 }
 
 void Converter::note_divisor(const ex& divisor) {
@@ -167,14 +167,14 @@ Fraction Converter::convert_power(const ex& base, const ex& exponent) {
   const cln::cl_I denominator = cln::denominator(n);
   const bool square_root_of_rational =
       denominator == 2 && is_a<GiNaC::numeric>(base) && ex_to<GiNaC::numeric>(base).is_rational();
-  if (denominator != 1 && !square_root_of_rational) {
+  if (denominator != 1 && denominator != 2) {
     throw OutsideFragment("the power " + show(GiNaC::pow(base, exponent)) +
-                          " is outside the fragment (only integer powers, and square roots of " +
-                          "rational numbers)");
+                          " is outside the fragment (only integer powers and square roots)");
   }
   Fraction b = square_root_of_rational
                    ? constant(Surd::square_root(rational_of(ex_to<GiNaC::numeric>(base))))
-                   : convert(base);
+               : denominator == 2 ? square_root(base)
+                                  : convert(base);
   const cln::cl_I magnitude = cln::abs(numerator);
   if (cln::minusp(numerator)) {
     if (b.numerator.is_zero()) {
@@ -183,8 +183,7 @@ Fraction Converter::convert_power(const ex& base, const ex& exponent) {
     if (!b.numerator.is_constant()) note_divisor(base);
     std::swap(b.numerator, b.denominator);
   }
-  return normalize(
-      {power(b.numerator, magnitude, budget_), power(b.denominator, magnitude, budget_)});
+  return normalize({raise(b.numerator, magnitude), raise(b.denominator, magnitude)});
 }
 
 ComplexTrigPoly Converter::exp_i(const LinearAngle& angle, const ex& shown) {
@@ -256,7 +255,8 @@ NormalForm normal_form(const GiNaC::ex& e, Budget& budget) {
   basis.scan(e);
   detail::Converter converter(basis, budget);
   const detail::Fraction f = converter.convert(e);
-  return {basis.to_ex(f.numerator), basis.to_ex(f.denominator), converter.side_conditions()};
+  return {converter.shown(f.numerator), converter.shown(f.denominator),
+          converter.side_conditions()};
 }
 
 GiNaC::ex simplify(const GiNaC::ex& e, Budget& budget) {
@@ -267,7 +267,7 @@ GiNaC::ex simplify(const GiNaC::ex& e, Budget& budget) {
   if (!f.denominator.is_constant()) {
     throw OutsideFragment("the expression has a non-constant denominator; it is not a polynomial");
   }
-  return basis.to_ex(f.numerator) / f.denominator.constant_value().to_ex();
+  return converter.shown(f.numerator) / f.denominator.constant_value().to_ex();
 }
 
 }  // namespace dc::trig

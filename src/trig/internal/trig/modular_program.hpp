@@ -44,17 +44,22 @@ struct NotEvaluable {
 // ---------------------------------------------------------------------------
 // The compiled program
 
-enum class Op { rational, radical, symbol, pi, add, mul, negate, power, sin, cos, tan };
+enum class Op { rational, radical, root, symbol, pi, add, mul, negate, power, sin, cos, tan };
+
+/// At most this many distinct radicands of square roots of non-constants:
+/// every point is evaluated for each choice of their signs.
+constexpr std::size_t max_root_classes = 6;
 
 // Plain indices only, so that the node vector grows cheaply: operands and
 // exponents live in tables of the program.
 struct Node {
   Op op = Op::rational;
-  /// rational, radical, symbol: index into its table; power: the base
+  /// rational, radical, symbol: index into its table; power, root: the base
   /// node; sin, cos, tan: the angle; add, mul: the first operand in
   /// Compiler::operands.
   std::size_t index = 0;
-  /// add, mul: the number of operands; power: index into exponents.
+  /// add, mul: the number of operands; power: index into exponents; root:
+  /// the radicand's class (equal radicands share one sign).
   std::size_t count = 0;
 };
 
@@ -119,9 +124,12 @@ class Compiler {
   std::vector<Radical> radicals;
   std::vector<Angle> angles;
   std::vector<SymbolInfo> symbols;
+  /// The radicands of roots of non-constants, one per distinct GiNaC value.
+  std::vector<GiNaC::ex> root_classes;
   std::size_t written_nodes = 0;  ///< nodes read from a parsed text
 
  private:
+  Node root_of(const SyntaxNode& whole, const SyntaxNode& radicand);
   std::size_t add_node(const SyntaxNode* key, Node node);
   Node leaf(const SyntaxNode& e);
   Node radical(const SyntaxNode& whole, const cln::cl_RA& radicand, const cln::cl_I& k);
@@ -155,8 +163,11 @@ class Evaluator {
         radical_images_(std::move(radical_images)),
         pi_over_12_(std::move(pi_over_12)) {}
 
-  /// The values of all nodes; nullopt when a denominator vanishes.
-  std::optional<std::vector<cln::cl_MI>> run(const PointValues& point) const;
+  /// The values of all nodes, root class k taking the negated root when bit
+  /// k of `signs` is set; nullopt when a denominator vanishes or a radicand
+  /// has no square root mod p.
+  std::optional<std::vector<cln::cl_MI>> run(const PointValues& point,
+                                             std::uint32_t signs = 0) const;
 
  private:
   std::optional<mod::Gaussian> exp_i(const Angle& angle, const PointValues& point) const;
