@@ -17,6 +17,7 @@ add_library(dc_cli STATIC
   explain_command.cpp
   identify_command.cpp
   new_command.cpp
+  rules_command.cpp
   derivation_skeleton.cpp
   man_page.cpp
   bash_completion.cpp)

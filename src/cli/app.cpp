@@ -68,6 +68,10 @@ std::vector<std::string> separate_positionals(CLI::App& app, int argc, const cha
 
 }  // namespace
 
+// rules_command.cpp; declared here rather than in commands.hpp, which every
+// command includes.
+void add_rules_command(CLI::App& app, Streams streams, Action& selected);
+
 void configure_app(CLI::App& app, Streams streams, Action& selected) {
   app.require_subcommand(1);
   app.set_version_flag("--version", version_line());
@@ -83,6 +87,7 @@ void configure_app(CLI::App& app, Streams streams, Action& selected) {
   add_explain_command(app, streams, selected);
   add_identify_command(app, streams, selected);
   add_new_command(app, streams, selected);
+  add_rules_command(app, streams, selected);
 }
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {

@@ -3,5 +3,7 @@
 add_library(dc_sphere STATIC
   vector.cpp
   construction.cpp
-  rules.cpp)
+  rules.cpp
+  rule_catalogue.cpp
+  rule_proof.cpp)
 target_link_libraries(dc_sphere PUBLIC dc_trig PRIVATE dc_warnings)

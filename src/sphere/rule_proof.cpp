@@ -1,0 +1,131 @@
+// A catalogue rule proved from the vector model: the triangle's points are
+// exact unit vectors, each side's cosine is a dot product and its sine the
+// length of a cross product (a square root, README "Square roots"), each
+// angle's cosine and sine come from dot and triple products; the statement's
+// sin, cos and tan of the elements are replaced by those, and the decider
+// decides the identity on the model's domain.
+
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "expr/parser.hpp"
+#include "sphere/rule_catalogue.hpp"
+#include "sphere/vector.hpp"
+
+namespace dc::sphere {
+namespace {
+
+using GiNaC::ex;
+
+struct Element {
+  ex cosine;
+  ex sine;
+};
+
+// The side between two points: cos = P . Q, sin = |P x Q| >= 0.
+Element side(const Vector& p, const Vector& q, trig::Budget& budget) {
+  const Vector normal = cross(p, q, budget);
+  return {dot(p, q, budget), GiNaC::sqrt(dot(normal, normal, budget))};
+}
+
+// The angle at V between the arcs to P and Q: cos V sin VP sin VQ = P . Q -
+// (V . P)(V . Q), and sin V sin VP sin VQ = [V, P, Q] (positive for the
+// model's orientation).
+Element angle(const Vector& v, const Vector& p, const Vector& q, const Element& vp,
+              const Element& vq, trig::Budget& budget) {
+  const ex sines = vp.sine * vq.sine;
+  const ex cosine = (dot(p, q, budget) - dot(v, p, budget) * dot(v, q, budget)) / sines;
+  return {cosine, triple(v, p, q, budget) / sines};
+}
+
+struct Model {
+  std::map<std::string, Element> elements;  ///< by the statement's names
+  trig::DecideOptions options;
+};
+
+Model build(RuleModel kind, trig::Budget& budget) {
+  // The model's own symbols, named like the elements they fix.
+  const GiNaC::symbol a("a"), b("b"), angle_c("C");
+  Model model;
+  const std::pair<GiNaC::numeric, GiNaC::numeric> open_half_turn{0, 180};
+  model.options.domain_degrees["a"] = open_half_turn;
+  model.options.domain_degrees["b"] = open_half_turn;
+  if (kind == RuleModel::arc_sum || kind == RuleModel::arc_difference) {
+    const auto on_equator = [](const ex& longitude) {
+      return Vector{GiNaC::cos(longitude), GiNaC::sin(longitude), 0};
+    };
+    const Vector pa = unit_axis('x');
+    const Vector pc = on_equator(b);
+    const Vector pb = on_equator(kind == RuleModel::arc_sum ? b + a : b - a);
+    model.elements["a"] = side(pc, pb, budget);
+    model.elements["b"] = side(pa, pc, budget);
+    model.elements["c"] = side(pa, pb, budget);
+    return model;
+  }
+  const ex c_angle = kind == RuleModel::right_triangle ? ex(GiNaC::Pi / 2) : ex(angle_c);
+  if (kind == RuleModel::triangle) model.options.domain_degrees["C"] = open_half_turn;
+  const Vector pc = unit_axis('z');
+  const Vector pa{GiNaC::sin(b), 0, GiNaC::cos(b)};
+  const Vector pb{GiNaC::sin(a) * GiNaC::cos(c_angle), GiNaC::sin(a) * GiNaC::sin(c_angle),
+                  GiNaC::cos(a)};
+  const Element side_a = side(pb, pc, budget);
+  const Element side_b = side(pc, pa, budget);
+  const Element side_c = side(pa, pb, budget);
+  model.elements["a"] = side_a;
+  model.elements["b"] = side_b;
+  model.elements["c"] = side_c;
+  model.elements["A"] = angle(pa, pb, pc, side_c, side_b, budget);
+  model.elements["B"] = angle(pb, pc, pa, side_a, side_c, budget);
+  model.elements["C"] = angle(pc, pa, pb, side_b, side_a, budget);
+  return model;
+}
+
+}  // namespace
+
+RuleResult prove_rule(const CatalogueRule& rule, std::uint64_t work_units) {
+  RuleResult result;
+  if (!rule.outside.empty()) {
+    result.unproved_reason = std::string(rule.outside);
+    return result;
+  }
+  expr::SymbolTable symbols;
+  ex lhs, rhs;
+  try {
+    lhs = expr::parse_expression(rule.lhs, symbols);
+    rhs = expr::parse_expression(rule.rhs, symbols);
+  } catch (const expr::SourceError& e) {
+    throw std::invalid_argument("the catalogue's rule " + std::string(rule.id) +
+                                " does not parse: " + e.what());
+  }
+  trig::Budget budget(work_units);
+  Model model;
+  try {
+    model = build(rule.model, budget);
+  } catch (const std::exception& e) {
+    result.unproved_reason = std::string("the vector model could not be built: ") + e.what();
+    return result;
+  }
+  GiNaC::exmap by_element;
+  for (const auto& [name, element] : model.elements) {
+    const std::optional<GiNaC::symbol> s = symbols.find(name);
+    if (!s) continue;
+    by_element[GiNaC::cos(*s)] = element.cosine;
+    by_element[GiNaC::sin(*s)] = element.sine;
+    by_element[GiNaC::tan(*s)] = element.sine / element.cosine;
+  }
+  const ex left = lhs.subs(by_element);
+  const ex right = rhs.subs(by_element);
+  for (const GiNaC::symbol& s : symbols.symbols()) {
+    if (left.has(s) || right.has(s)) {
+      result.unproved_reason = "the statement uses " + s.get_name() +
+                               " other than as sin, cos or tan of an element of the model";
+      return result;
+    }
+  }
+  model.options.work_units = work_units;
+  result.decided = trig::IdentityDecider(model.options).decide(left, right);
+  return result;
+}
+
+}  // namespace dc::sphere

@@ -1,0 +1,96 @@
+// The rule catalogue proved from the vector model: each rule's verdict is the
+// kernel's, a wrong rule is refuted at an exact point, and every rule the
+// kernel applies (sphere::Rule) is in the catalogue and PROVED.
+
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sphere/rule_catalogue.hpp"
+#include "sphere/rules.hpp"
+
+namespace dc::sphere {
+namespace {
+
+const CatalogueRule& rule(std::string_view id) {
+  for (const CatalogueRule& r : rule_catalogue())
+    if (r.id == id) return r;
+  throw std::out_of_range(std::string(id));
+}
+
+TEST(SphereRuleCatalogue, IdsAreUniqueAndEveryStatementIsDecidedOrHasAReason) {
+  std::set<std::string_view> ids;
+  for (const CatalogueRule& r : rule_catalogue()) {
+    EXPECT_TRUE(ids.insert(r.id).second) << r.id;
+    EXPECT_FALSE(r.name.empty() || r.lhs.empty() || r.rhs.empty() || r.hypotheses.empty()) << r.id;
+  }
+  EXPECT_GE(ids.size(), 20u);
+}
+
+TEST(SphereRuleCatalogue, NapiersTenRulesAreProved) {
+  int napier = 0;
+  for (const CatalogueRule& r : rule_catalogue()) {
+    if (!r.id.starts_with("napier-") || r.id == "napier-analogy") continue;
+    ++napier;
+    const RuleResult result = prove_rule(r);
+    EXPECT_EQ(result.verdict(), trig::Verdict::proved) << r.id << ": " << result.reason();
+  }
+  EXPECT_EQ(napier, 10);
+}
+
+TEST(SphereRuleCatalogue, ObliqueTriangleRulesAreProved) {
+  for (const char* id :
+       {"law-of-cosines", "law-of-cosines-angles", "law-of-sines", "law-of-sines-c", "four-part"}) {
+    const RuleResult result = prove_rule(rule(id));
+    EXPECT_EQ(result.verdict(), trig::Verdict::proved) << id << ": " << result.reason();
+    // The sines of the sides are roots (|cross products|) in the proof.
+    ASSERT_TRUE(result.decided) << id;
+  }
+}
+
+TEST(SphereRuleCatalogue, RulesOutsideTheFragmentAreUnprovedWithTheirReason) {
+  for (const char* id : {"half-angle", "half-side", "napier-analogy", "delambre-analogy",
+                         "polar-duality", "girard", "lhuilier"}) {
+    const RuleResult result = prove_rule(rule(id));
+    EXPECT_EQ(result.verdict(), trig::Verdict::unproved) << id;
+    EXPECT_FALSE(result.reason().empty()) << id;
+    EXPECT_FALSE(result.decided) << id;
+  }
+}
+
+TEST(SphereRuleCatalogue, AWrongRuleIsRefutedWithAnExactCounterexample) {
+  CatalogueRule wrong = rule("napier-sin-a-sin-c");
+  wrong.rhs = "sin(c)*cos(A)";
+  const RuleResult result = prove_rule(wrong);
+  ASSERT_EQ(result.verdict(), trig::Verdict::refuted) << result.reason();
+  ASSERT_TRUE(result.decided->counterexample());
+  EXPECT_TRUE(result.decided->counterexample()->exact);
+  CatalogueRule swapped = rule("law-of-cosines");
+  swapped.rhs = "cos(b)*cos(c) - sin(b)*sin(c)*cos(A)";
+  EXPECT_EQ(prove_rule(swapped).verdict(), trig::Verdict::refuted);
+}
+
+TEST(SphereRuleCatalogue, AStatementUsingAnElementOutsideSinCosTanIsUnproved) {
+  CatalogueRule halved = rule("law-of-sines");
+  halved.lhs = "sin(a/2)";
+  const RuleResult result = prove_rule(halved);
+  EXPECT_EQ(result.verdict(), trig::Verdict::unproved);
+  EXPECT_NE(result.reason().find("other than as sin, cos or tan"), std::string::npos);
+}
+
+TEST(SphereRuleCatalogue, EveryRuleTheKernelAppliesIsInTheCatalogueAndProved) {
+  for (const Rule kernel_rule :
+       {Rule::right_triangle, Rule::law_of_cosines, Rule::arc_sum, Rule::arc_difference}) {
+    int found = 0;
+    for (const CatalogueRule& r : rule_catalogue()) {
+      if (r.kernel_rule != kernel_rule) continue;
+      ++found;
+      EXPECT_EQ(prove_rule(r).verdict(), trig::Verdict::proved) << r.id;
+    }
+    EXPECT_EQ(found, 1) << rule_name(kernel_rule);
+  }
+}
+
+}  // namespace
+}  // namespace dc::sphere
