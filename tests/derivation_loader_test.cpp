@@ -29,7 +29,7 @@ TEST(DerivationLoader, UnknownTopLevelKeysNameTheMethodsKeys) {
             err("5:1",
                 "unknown key 'colour' at the top level of a spherical derivation; "
                 "expected one of: format, title, source, method, note, reference, angles, "
-                "axes, points, steps, derives"));
+                "axes, points, triangle, steps, derives"));
 }
 
 TEST(DerivationLoader, MethodMustBeKnown) {
