@@ -205,8 +205,8 @@ TEST(DerivationSphericalConstructions, ATriangleByTwoSidesAndTheIncludedAngle) {
   EXPECT_EQ(error_of(three),
             err(at(three, "['a', 'b', 'a']"),
                 "a triangle by three sides needs its angles from cos A = (cos a - cos b cos c) / "
-                "(sin b sin c) and the vertices sin A = sqrt(1 - cos^2 A): square roots are "
-                "outside the kernel's fragment, so give two sides and the included angle"));
+                "(sin b sin c) and the vertices sin A = sqrt(1 - cos^2 A), square roots the "
+                "construction does not build yet: give two sides and the included angle"));
   const std::string no_angle = replaced(given_triangle, "angle = '90deg'\n", "");
   EXPECT_EQ(error_of(no_angle), err(at(no_angle, "[triangle]"),
                                     "[triangle] has no 'angle': two sides need the angle between "

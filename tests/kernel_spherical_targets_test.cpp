@@ -132,7 +132,8 @@ TEST(KernelSphericalTargets, TheSineOfASideNeedsItsValueAsALinearAngle) {
   const ClaimResult* unknown = claim_starting(step_named(zx, "altitude"), "result = sin ZX");
   ASSERT_NE(unknown, nullptr);
   EXPECT_EQ(unknown->verdict(), Verdict::unproved);
-  EXPECT_NE(report::claim_message(*unknown).find("square roots are outside"), std::string::npos);
+  EXPECT_NE(report::claim_message(*unknown).find("which the spherical checks do not build yet"),
+            std::string::npos);
 }
 
 TEST(KernelSphericalTargets, TheCosineOfAnAngleFromItsKnownSides) {
@@ -173,7 +174,8 @@ TEST(KernelSphericalTargets, APoleNeedsItsPointsNinetyDegreesApart) {
                "\"X\" = { lat = 'delta', lon = 'H' }\n\"E\" = { pole-of = [\"Z\", \"X\"] }"));
   ASSERT_FALSE(far.setup().empty());
   EXPECT_EQ(far.setup().front().verdict(), Verdict::unproved);
-  EXPECT_NE(report::claim_message(far.setup().front()).find("square roots are outside"),
+  EXPECT_NE(report::claim_message(far.setup().front())
+                .find("a square root the construction does not build yet"),
             std::string::npos);
   EXPECT_NE(far.verdict(), Verdict::proved);
   // P and a point on the equator are: the pole of their great circle is exact.

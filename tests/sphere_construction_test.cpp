@@ -107,7 +107,7 @@ TEST_F(SphereConstruction, PolesAndIntersectionsOnlyWhereTheyAreExact) {
     c.add_pole_of("F", "x*", "x", budget);
     ADD_FAILURE() << "a pole that needs a square root was built";
   } catch (const BadConstruction& e) {
-    EXPECT_NE(std::string(e.what()).find("square roots are outside the kernel's fragment"),
+    EXPECT_NE(std::string(e.what()).find("a square root the construction does not build yet"),
               std::string::npos)
         << e.what();
   }

@@ -71,8 +71,8 @@ class SphericalReader : SchemaReader {
     if (sides != nullptr && sides->size() == 3) {
       report(*sides_node,
              "a triangle by three sides needs its angles from cos A = (cos a - cos b cos c) / "
-             "(sin b sin c) and the vertices sin A = sqrt(1 - cos^2 A): square roots are outside "
-             "the kernel's fragment, so give two sides and the included angle");
+             "(sin b sin c) and the vertices sin A = sqrt(1 - cos^2 A), square roots the "
+             "construction does not build yet: give two sides and the included angle");
       return;
     }
     if (sides != nullptr && sides->size() != 2) {

@@ -63,7 +63,7 @@ void SphericalChecker::check_quantity_structure(const SphericalStep& s, const st
 // The result against the construction. A side's cosine is A.B; an angle's
 // cosine is N / (sin CA sin CB) with both sides known as linear angles
 // strictly inside (0, 180) degrees. A sine or tangent needs the side's or
-// angle's value, proved: sqrt(1 - cos^2) is outside the fragment.
+// angle's value, proved: sqrt(1 - cos^2), which these checks do not build yet.
 ClaimResult SphericalChecker::quantity_gives(const SphericalStep& s) const {
   const Quantity& q = *s.quantity;
   const std::vector<std::string> points = labels(q.points);

@@ -310,12 +310,13 @@ std::string body(const Finding& f, const Printer& print) {
       return "the " + f.label + " of " +
              (p.size() == 2 ? "the side " + arc(p[0], p[1]) : "the angle " + p[0] + p[1] + p[2]) +
              " needs its value as a proved linear angle (claim it in the step); from the cosine "
-             "alone it is sqrt(1 - cos^2), and square roots are outside the kernel's fragment";
+             "alone it is sqrt(1 - cos^2), which the spherical checks do not build yet";
     case FindingKind::target_angle_sides:
       return "the angle at " + p[1] + " has the cosine (" + angle_numerator(p) + ") / (sin " +
              arc(p[1], p[0]) + " sin " + arc(p[1], p[2]) +
              "), decided only when both sides are known as linear angles (claim and prove "
-             "them); their sines are square roots otherwise, outside the kernel's fragment";
+             "them); their sines are square roots otherwise, which the spherical checks do not "
+             "build yet";
     case FindingKind::rule_for_target:
       return "the rule " + f.label +
              " gives the cosine of a side (the law of cosines also the cosine of an angle), not "

@@ -59,7 +59,7 @@ Vector Construction::unit_cross(const std::string& a, const std::string& b,
     throw BadConstruction("the great circle through '" + a + "' and '" + b +
                           "' has a pole only up to the length of " + a + " x " + b +
                           ", sqrt(1 - cos^2 " + a + b +
-                          "), and square roots are outside the kernel's fragment; exact only "
+                          "), a square root the construction does not build yet; exact only "
                           "when the points are 90deg apart");
   }
   return cross(p, q, budget);
