@@ -8,6 +8,7 @@
 #include <cln/rational_io.h>
 
 #include "expr/printer.hpp"
+#include "trig/ginac_values.hpp"
 #include "trig/internal_error.hpp"
 #include "trig/outside_fragment.hpp"
 
@@ -18,9 +19,8 @@ using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::is_a;
 
-std::string show(const ex& e) { return expr::describe(e); }
-
-cln::cl_RA rational_of(const GiNaC::numeric& n) { return cln::the<cln::cl_RA>(n.to_cl_N()); }
+using detail::rational_of;
+using detail::show;
 
 // A linear form with a constant part, while reading a sum or product.
 struct Linear {

@@ -12,6 +12,7 @@
 #include <cln/real.h>
 
 #include "trig/exact_constants.hpp"
+#include "trig/ginac_values.hpp"
 
 namespace dc::trig::detail {
 namespace {
@@ -32,8 +33,6 @@ const std::vector<long> free_multiples{2, 3, 4, 1, 5, 8, 9, 10, 7, 11, 6, 18, 0,
 // tan(u/2) at rational points of the unit circle: cos u, sin u rational.
 const std::vector<std::pair<long, long>> circle_points{{1, 2}, {1, 3}, {2, 3}, {1, 4}, {3, 4},
                                                        {2, 5}, {3, 5}, {1, 5}, {4, 5}, {2, 7}};
-
-cln::cl_RA rational_of(const numeric& n) { return cln::the<cln::cl_RA>(n.to_cl_N()); }
 
 // One symbol's value at a candidate point.
 struct Value {

@@ -10,6 +10,7 @@
 #include "expr/printer.hpp"
 #include "trig/converter.hpp"
 #include "trig/exact_constants.hpp"
+#include "trig/ginac_values.hpp"
 #include "trig/outside_fragment.hpp"
 
 namespace dc::trig {
@@ -19,10 +20,6 @@ namespace {
 using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::is_a;
-
-std::string show(const ex& e) { return expr::describe(e); }
-
-cln::cl_RA rational_of(const GiNaC::numeric& n) { return cln::the<cln::cl_RA>(n.to_cl_N()); }
 
 // Appends q as CLN prints it ("-3", "1/2"), small integers without a stream.
 void append_rational(std::string& key, const cln::cl_RA& q) {

@@ -14,6 +14,7 @@
 #include "expr/printer.hpp"
 #include "trig/angles.hpp"
 #include "trig/converter.hpp"
+#include "trig/ginac_values.hpp"
 #include "trig/outside_fragment.hpp"
 
 namespace dc::trig::detail {
@@ -22,10 +23,6 @@ namespace {
 using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::is_a;
-
-std::string show(const ex& e) { return expr::describe(e); }
-
-cln::cl_RA rational_of(const GiNaC::numeric& n) { return cln::the<cln::cl_RA>(n.to_cl_N()); }
 
 // The coefficient of the lexicographically largest monomial: a choice that
 // does not depend on the order the terms were added in.
